@@ -1,0 +1,384 @@
+#include "datasets/sequence/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace bathbench {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kScenarioFormat = "bathbench.scenario/1";
+constexpr double kPi = 3.14159265358979323846;
+
+// The five trunk/arm angles a scenario may set, as they are spelled in the file.
+const char* const kAngleKeys[] = {"flexion_deg", "lateral_bend_deg", "axial_twist_deg",
+                                  "trunk_recline_deg", "arm_swing_deg"};
+
+double* angle_field(Posture& p, const std::string& key) {
+  if (key == "flexion_deg") return &p.flexion_deg;
+  if (key == "lateral_bend_deg") return &p.lateral_bend_deg;
+  if (key == "axial_twist_deg") return &p.axial_twist_deg;
+  if (key == "trunk_recline_deg") return &p.trunk_recline_deg;
+  if (key == "arm_swing_deg") return &p.arm_swing_deg;
+  return nullptr;
+}
+
+// Every key a scenario may hold, with its default: the schema. A null default (motion.end.*)
+// means "same as the start posture" and accepts a number.
+json defaults() {
+  const Scenario s;
+  json posture = json::object();
+  json end = json::object();
+  for (const char* k : kAngleKeys) {
+    posture[k] = 0.0;
+    end[k] = nullptr;
+  }
+  return json{
+      {"format", kScenarioFormat},
+      {"name", ""},
+      {"posture", ""},
+      {"description", ""},
+      {"subject", s.subject},
+      {"body", s.body},
+      {"seed", s.seed},
+      {"duration_s", s.duration_s},
+      {"fps", s.fps},
+      {"frames", s.frames},
+      {"motion",
+       {{"joint", "none"},
+        {"amplitude_deg", 0.0},
+        {"start", posture},
+        {"end", end},
+        {"rigid",
+         {{"axis", {0.0, 1.0, 0.0}}, {"angle_deg", 0.0}, {"translation_mm", {0.0, 0.0, 0.0}}}}}},
+      {"breathing", {{"amount", s.breathing.amount}, {"rate_hz", s.breathing.rate_hz}}},
+      {"sway", {{"amplitude_mm", s.sway.amplitude_m * 1e3}, {"period_s", s.sway.period_s}}},
+      {"noise",
+       {{"enabled", s.noise.enabled},
+        {"sigma_d_px", s.noise.sigma_d_px},
+        {"baseline_mm", s.noise.baseline_m * 1e3},
+        {"quantization_mm", s.noise.quantization_m * 1e3},
+        {"min_depth_m", s.noise.min_depth_m},
+        {"max_depth_m", s.noise.max_depth_m},
+        {"dropout_share", s.noise.dropout_share},
+        {"flying_share", s.noise.flying_share},
+        {"edge_threshold_mm", s.noise.edge_threshold_m * 1e3}}},
+      {"camera",
+       {{"model", s.camera.model},
+        {"width", s.camera.width},
+        {"height", s.camera.height},
+        {"hfov_deg", s.camera.hfov_deg},
+        {"vfov_deg", s.camera.vfov_deg},
+        {"distance_to_back_mm", s.camera.distance_to_back_m * 1e3},
+        {"height_above_seat_mm", s.camera.height_above_seat_m * 1e3},
+        {"pitch_down_deg", s.camera.pitch_down_deg}}},
+  };
+}
+
+[[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
+  throw std::invalid_argument(origin + ": " + key + ": " + what);
+}
+
+const char* type_name(const json& j) {
+  if (j.is_null()) return "number";  // the only thing a null default accepts
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_number()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_array()) return "an array";
+  return "an object";
+}
+
+bool same_kind(const json& base, const json& value) {
+  if (base.is_null() || base.is_number()) return value.is_number();
+  if (base.is_boolean()) return value.is_boolean();
+  if (base.is_string()) return value.is_string();
+  if (base.is_array()) return value.is_array();
+  return value.is_object();
+}
+
+// Copies `patch` into `base`, refusing keys the schema does not have and values of the wrong type.
+void merge(json& base, const json& patch, const std::string& prefix, const std::string& origin) {
+  for (auto it = patch.begin(); it != patch.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (!base.contains(it.key())) fail(origin, key, "unknown key");
+    json& slot = base[it.key()];
+    if (!same_kind(slot, *it)) {
+      fail(origin, key, std::string("expected ") + type_name(slot) + ", got " + it->dump());
+    }
+    if (slot.is_object()) {
+      merge(slot, *it, key, origin);
+    } else {
+      slot = *it;
+    }
+  }
+}
+
+// --set key=value: the value's type is the schema's type at that key.
+void apply_override(json& root, const std::string& text, const std::string& origin,
+                    std::map<std::string, std::string>& set) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    fail(origin, "--set " + text, "expected key=value");
+  }
+  const std::string key = text.substr(0, eq);
+  const std::string value = text.substr(eq + 1);
+  json* slot = &root;
+  std::stringstream parts(key);
+  std::string part;
+  while (std::getline(parts, part, '.')) {
+    if (!slot->is_object() || !slot->contains(part)) fail(origin, key, "unknown key");
+    slot = &(*slot)[part];
+  }
+  json parsed;
+  if (slot->is_string()) {
+    parsed = value;
+  } else {
+    try {
+      parsed = json::parse(value);
+    } catch (const json::exception&) {
+      fail(origin, key, std::string("expected ") + type_name(*slot) + ", got '" + value + "'");
+    }
+    if (!same_kind(*slot, parsed)) {
+      fail(origin, key, std::string("expected ") + type_name(*slot) + ", got '" + value + "'");
+    }
+  }
+  if (slot->is_object()) {
+    merge(*slot, parsed, key, origin);
+  } else {
+    *slot = parsed;
+  }
+  set[key] = value;
+}
+
+// Typed, range-checked reads from the merged document.
+struct Reader {
+  const json& root;
+  const std::string& origin;
+
+  const json& at(const std::string& key) const {
+    const json* j = &root;
+    std::stringstream parts(key);
+    std::string part;
+    while (std::getline(parts, part, '.')) j = &j->at(part);
+    return *j;
+  }
+  double number(const std::string& key, double lo, double hi) const {
+    const double v = at(key).get<double>();
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      std::ostringstream os;
+      os << "must be in [" << lo << ", " << hi << "], got " << v;
+      fail(origin, key, os.str());
+    }
+    return v;
+  }
+  int64_t integer(const std::string& key, int64_t lo, int64_t hi) const {
+    const json& j = at(key);
+    const double v = j.get<double>();
+    if (std::floor(v) != v) fail(origin, key, "expected an integer, got " + j.dump());
+    if (v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
+      std::ostringstream os;
+      os << "must be in [" << lo << ", " << hi << "], got " << j.dump();
+      fail(origin, key, os.str());
+    }
+    return j.is_number_unsigned() ? static_cast<int64_t>(j.get<uint64_t>()) : j.get<int64_t>();
+  }
+  std::string text(const std::string& key) const { return at(key).get<std::string>(); }
+  Eigen::Vector3d vec3(const std::string& key, double scale) const {
+    const json& j = at(key);
+    if (j.size() != 3) fail(origin, key, "expected 3 numbers, got " + j.dump());
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+      if (!j[i].is_number()) fail(origin, key, "expected 3 numbers, got " + j.dump());
+      v[i] = j[i].get<double>() * scale;
+      if (!std::isfinite(v[i])) fail(origin, key, "not finite");
+    }
+    return v;
+  }
+};
+
+Scenario to_scenario(const json& root, const std::string& origin) {
+  const Reader r{root, origin};
+  Scenario s;
+  if (r.text("format") != kScenarioFormat) {
+    fail(origin, "format",
+         std::string("expected \"") + kScenarioFormat + "\", got \"" + r.text("format") + "\"");
+  }
+  s.name = r.text("name");
+  s.posture = r.text("posture");
+  if (s.name.empty()) fail(origin, "name", "missing or empty");
+  if (s.posture.empty()) fail(origin, "posture", "missing or empty");
+  s.subject = r.text("subject");
+  try {
+    (void)subject_preset(s.subject);
+  } catch (const std::exception& e) {
+    fail(origin, "subject", e.what());
+  }
+  s.body = r.text("body");
+  if (s.body != "procedural" && s.body.rfind("makehuman:", 0) != 0) {
+    fail(origin, "body",
+         "expected \"procedural\" or \"makehuman:PATH[,target=NAME]\", got \"" + s.body + "\"");
+  }
+  s.seed = static_cast<uint64_t>(r.integer("seed", 0, int64_t{1} << 53));
+  s.duration_s = r.number("duration_s", 0.01, 3600.0);
+  s.fps = r.number("fps", 0.1, 1000.0);
+  s.frames = static_cast<int>(r.integer("frames", 0, 100000));
+  if (s.frames == 1) fail(origin, "frames", "must be 0 (from duration and fps) or at least 2");
+  if (s.frame_count() > 100000) fail(origin, "duration_s", "more than 100000 frames");
+
+  constexpr double kMaxAngle = 90.0;
+  for (const char* k : kAngleKeys) {
+    *angle_field(s.motion.start, k) =
+        r.number(std::string("motion.start.") + k, -kMaxAngle, kMaxAngle);
+  }
+  s.motion.end = s.motion.start;
+  for (const char* k : kAngleKeys) {
+    const std::string key = std::string("motion.end.") + k;
+    if (!r.at(key).is_null()) *angle_field(s.motion.end, k) = r.number(key, -kMaxAngle, kMaxAngle);
+  }
+  s.motion.joint = r.text("motion.joint");
+  s.motion.amplitude_deg = r.number("motion.amplitude_deg", -kMaxAngle, kMaxAngle);
+  if (s.motion.joint == "none") {
+    if (s.motion.amplitude_deg != 0.0) {
+      fail(origin, "motion.amplitude_deg", "needs motion.joint (it is \"none\")");
+    }
+  } else {
+    const std::string key = s.motion.joint + "_deg";
+    double* end_angle = angle_field(s.motion.end, key);
+    if (end_angle == nullptr) {
+      fail(origin, "motion.joint",
+           "expected none, flexion, lateral_bend, axial_twist, trunk_recline or arm_swing, got \"" +
+               s.motion.joint + "\"");
+    }
+    if (!r.at("motion.end." + key).is_null()) {
+      fail(origin, "motion.end." + key, "is set by motion.amplitude_deg (motion.joint)");
+    }
+    *end_angle = *angle_field(s.motion.start, key) + s.motion.amplitude_deg;
+    if (std::abs(*end_angle) > kMaxAngle) {
+      fail(origin, "motion.amplitude_deg", "start + amplitude leaves [-90, 90] degrees");
+    }
+  }
+  const Eigen::Vector3d axis = r.vec3("motion.rigid.axis", 1.0);
+  if (axis.norm() < 1e-9) fail(origin, "motion.rigid.axis", "must not be zero");
+  s.motion.rigid_axis = axis.normalized();
+  s.motion.rigid_angle_deg = r.number("motion.rigid.angle_deg", -180.0, 180.0);
+  s.motion.rigid_translation_m = r.vec3("motion.rigid.translation_mm", 1e-3);
+  if (s.motion.rigid_translation_m.norm() > 1.0) {
+    fail(origin, "motion.rigid.translation_mm", "must be at most 1000 mm long");
+  }
+
+  s.breathing.amount = r.number("breathing.amount", 0.0, 1.0);
+  s.breathing.rate_hz = r.number("breathing.rate_hz", 0.01, 2.0);
+  s.sway.amplitude_m = r.number("sway.amplitude_mm", 0.0, 100.0) * 1e-3;
+  s.sway.period_s = r.number("sway.period_s", 0.5, 600.0);
+
+  DepthNoiseSettings& n = s.noise;
+  n.enabled = r.at("noise.enabled").get<bool>();
+  n.sigma_d_px = r.number("noise.sigma_d_px", 0.0, 5.0);
+  n.baseline_m = r.number("noise.baseline_mm", 1.0, 1000.0) * 1e-3;
+  n.quantization_m = r.number("noise.quantization_mm", 0.0, 100.0) * 1e-3;
+  n.min_depth_m = r.number("noise.min_depth_m", 0.0, 100.0);
+  n.max_depth_m = r.number("noise.max_depth_m", 0.01, 100.0);
+  if (n.max_depth_m <= n.min_depth_m)
+    fail(origin, "noise.max_depth_m", "must exceed noise.min_depth_m");
+  n.dropout_share = r.number("noise.dropout_share", 0.0, 1.0);
+  n.flying_share = r.number("noise.flying_share", 0.0, 1.0);
+  n.edge_threshold_m = r.number("noise.edge_threshold_mm", 1.0, 10000.0) * 1e-3;
+
+  CameraSettings& c = s.camera;
+  c.model = r.text("camera.model");
+  c.width = static_cast<int>(r.integer("camera.width", 16, 8192));
+  c.height = static_cast<int>(r.integer("camera.height", 16, 8192));
+  c.hfov_deg = r.number("camera.hfov_deg", 10.0, 170.0);
+  c.vfov_deg = r.number("camera.vfov_deg", 10.0, 170.0);
+  c.distance_to_back_m = r.number("camera.distance_to_back_mm", 100.0, 10000.0) * 1e-3;
+  c.height_above_seat_m = r.number("camera.height_above_seat_mm", -2000.0, 3000.0) * 1e-3;
+  c.pitch_down_deg = r.number("camera.pitch_down_deg", -60.0, 60.0);
+  return s;
+}
+
+double smoothstep(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return 0.5 - 0.5 * std::cos(kPi * s);  // zero velocity at both ends
+}
+
+}  // namespace
+
+int Scenario::frame_count() const {
+  if (frames > 0) return frames;
+  return static_cast<int>(std::lround(duration_s * fps)) + 1;
+}
+
+double Scenario::frame_time_s(int index) const {
+  const int n = frame_count();
+  return n < 2 ? 0.0 : duration_s * static_cast<double>(index) / static_cast<double>(n - 1);
+}
+
+Scenario parse_scenario(const std::string& json_text, const std::string& origin,
+                        const std::vector<std::string>& overrides) {
+  json file;
+  try {
+    file = json::parse(json_text);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(origin + ": not valid JSON: " + e.what());
+  }
+  if (!file.is_object()) throw std::invalid_argument(origin + ": expected a JSON object");
+  for (const char* required : {"format", "name", "posture"}) {
+    if (!file.contains(required)) fail(origin, required, "missing");
+  }
+  json root = defaults();
+  merge(root, file, "", origin);
+  std::map<std::string, std::string> set;
+  for (const std::string& o : overrides) apply_override(root, o, origin, set);
+  Scenario s = to_scenario(root, origin);
+  s.file = origin;
+  s.set = std::move(set);
+  s.effective_json = root.dump(2);
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path, overrides);
+}
+
+double motion_progress(const Scenario& scenario, double t_s) {
+  return smoothstep(t_s / scenario.duration_s);
+}
+
+Posture posture_at(const Scenario& scenario, double t_s) {
+  const double a = motion_progress(scenario, t_s);
+  const Posture& p0 = scenario.motion.start;
+  const Posture& p1 = scenario.motion.end;
+  Posture p;
+  p.flexion_deg = p0.flexion_deg + a * (p1.flexion_deg - p0.flexion_deg);
+  p.lateral_bend_deg = p0.lateral_bend_deg + a * (p1.lateral_bend_deg - p0.lateral_bend_deg);
+  p.axial_twist_deg = p0.axial_twist_deg + a * (p1.axial_twist_deg - p0.axial_twist_deg);
+  p.trunk_recline_deg = p0.trunk_recline_deg + a * (p1.trunk_recline_deg - p0.trunk_recline_deg);
+  p.arm_swing_deg = p0.arm_swing_deg + a * (p1.arm_swing_deg - p0.arm_swing_deg);
+  // Breathing starts exhaled; sway starts centred (both zero at t = 0).
+  p.breathing = scenario.breathing.amount *
+                (0.5 - 0.5 * std::cos(2.0 * kPi * scenario.breathing.rate_hz * t_s));
+  const double w = 2.0 * kPi / scenario.sway.period_s;
+  p.sway_m = scenario.sway.amplitude_m *
+             Eigen::Vector3d(std::sin(w * t_s), 0.0, 0.5 * std::sin(0.61 * w * t_s));
+  return p;
+}
+
+Eigen::Isometry3d rigid_motion_at(const Scenario& scenario, double t_s) {
+  const double a = motion_progress(scenario, t_s);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(a * scenario.motion.rigid_angle_deg * kPi / 180.0,
+                                 scenario.motion.rigid_axis)
+                   .toRotationMatrix();
+  T.translation() = a * scenario.motion.rigid_translation_m;
+  return T;
+}
+
+}  // namespace bathbench

@@ -1,0 +1,95 @@
+#pragma once
+// A posture scenario (scenarios/postures/*.json): the motion, subject, body, noise and camera of
+// one synthetic sequence. Angles in degrees and lengths in millimetres in the file (as a person
+// would write them); the structs below say the unit of every field.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "datasets/synthetic/body.hpp"
+
+namespace bathbench {
+
+struct MotionSettings {
+  Posture start;               ///< posture of the first frame
+  Posture end;                 ///< posture of the last frame
+  double amplitude_deg = 0.0;  ///< end[joint] - start[joint]; already applied to `end`
+  std::string joint = "none";  ///< Posture angle the amplitude drives ("lateral_bend", ...)
+  /// Optional rigid motion of the whole body in the chair frame C, eased like the posture
+  /// (identity at the start, full at the end). Used by the rigid-motion test scenarios.
+  Eigen::Vector3d rigid_axis = Eigen::Vector3d::UnitY();
+  double rigid_angle_deg = 0.0;                                   ///< [deg] about rigid_axis
+  Eigen::Vector3d rigid_translation_m = Eigen::Vector3d::Zero();  ///< [m]
+};
+
+struct BreathingSettings {
+  double amount = 0.0;    ///< 0 off .. 1 the body's full inhale (Posture::breathing)
+  double rate_hz = 0.25;  ///< [Hz] breaths per second; starts exhaled
+};
+
+struct SwaySettings {
+  double amplitude_m = 0.0;  ///< [m] pelvis sway, lateral and fore-aft
+  double period_s = 8.0;     ///< [s]
+};
+
+struct DepthNoiseSettings {
+  bool enabled = true;
+  double sigma_d_px = 0.08;        ///< [px] disparity noise (D455)
+  double baseline_m = 0.095;       ///< [m] stereo baseline
+  double quantization_m = 0.001;   ///< [m] depth step (0: none)
+  double min_depth_m = 0.4;        ///< [m] nearer pixels have no depth
+  double max_depth_m = 6.0;        ///< [m] farther pixels have no depth
+  double dropout_share = 0.003;    ///< share of valid pixels randomly without depth
+  double flying_share = 0.3;       ///< share of depth-edge pixels that get a mixed depth
+  double edge_threshold_m = 0.03;  ///< [m] depth jump to a 4-neighbour that makes an edge
+};
+
+struct CameraSettings {
+  std::string model = "d455";
+  int width = 848;                     ///< [px]
+  int height = 480;                    ///< [px]
+  double hfov_deg = 87.0;              ///< [deg]
+  double vfov_deg = 58.0;              ///< [deg]
+  double distance_to_back_m = 0.8587;  ///< [m] along Z from the back (Section 4.1)
+  double height_above_seat_m = 0.476;  ///< [m] above the seat surface (Section 4.1)
+  double pitch_down_deg = 10.0;        ///< [deg] optical axis below horizontal
+};
+
+struct Scenario {
+  std::string file;     ///< path it was read from ("" when built in code)
+  std::string name;     ///< e.g. "tilt"
+  std::string posture;  ///< sit_up, tilt, twist, arch, arm_swing, or a test name
+  std::string subject = "s1";
+  std::string body = "procedural";
+  uint64_t seed = 1;
+  double duration_s = 3.0;  ///< [s] start to end
+  double fps = 15.0;        ///< [1/s]
+  int frames = 0;           ///< frame count incl. start and end; 0: round(duration*fps) + 1
+  MotionSettings motion;
+  BreathingSettings breathing;
+  SwaySettings sway;
+  DepthNoiseSettings noise;
+  CameraSettings camera;
+  std::map<std::string, std::string> set;  ///< the overrides applied, key -> value text
+  std::string effective_json;              ///< the whole scenario after overrides (JSON text)
+
+  int frame_count() const;
+  double frame_time_s(int index) const;  ///< evenly spaced from 0 to duration_s
+};
+
+/// Reads a scenario file and applies `key=value` overrides (dotted keys for nested fields,
+/// e.g. motion.amplitude_deg=10). Unknown keys, wrong types and out-of-range values throw
+/// std::invalid_argument naming the file and the key.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+/// The same from JSON text; `origin` names it in messages.
+Scenario parse_scenario(const std::string& json_text, const std::string& origin,
+                        const std::vector<std::string>& overrides = {});
+
+/// Posture at time t [s]: smooth easing from start to end, plus breathing and sway.
+Posture posture_at(const Scenario& scenario, double t_s);
+/// The rigid part of the motion at t (identity unless the scenario sets motion.rigid).
+Eigen::Isometry3d rigid_motion_at(const Scenario& scenario, double t_s);
+/// 0 at t <= 0, 1 at t >= duration, smooth (zero velocity) at both ends.
+double motion_progress(const Scenario& scenario, double t_s);
+
+}  // namespace bathbench

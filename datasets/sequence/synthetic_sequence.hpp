@@ -1,0 +1,53 @@
+#pragma once
+// A synthetic posture sequence generated lazily in memory from a scenario (issue 3): the body
+// posed at each frame's time, the bath scene, the D455 rasterized and its noise applied. Frame i
+// depends only on the scenario and i (its noise seed is stream_seed(seed, i)), so it is the same
+// whether or not other frames were generated.
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "datasets/sequence/bath_scene.hpp"
+#include "datasets/sequence/scenario.hpp"
+#include "datasets/sequence/sequence.hpp"
+
+namespace bathbench {
+
+/// The generator's version, recorded in sequence.json (generator.version).
+inline constexpr const char* kSyntheticGeneratorVersion = "bathbench-synthetic/1";
+
+class SyntheticSequence final : public SequenceSource {
+ public:
+  /// `body` poses the subject; scenario.body and scenario.subject are recorded as given.
+  SyntheticSequence(Scenario scenario, std::unique_ptr<Body> body);
+
+  const SequenceInfo& info() const override { return info_; }
+  PointTable frame(int index) const override;
+  Mesh mesh(int index) const override;  ///< camera frame: body triangles, then the scene's
+  std::optional<PointTable> background() const override;  ///< the empty chair, same camera
+
+  const Scenario& scenario() const { return scenario_; }
+  int body_triangle_count() const { return body_triangles_; }
+  /// Label per triangle of the combined mesh (the same in every frame).
+  const std::vector<int32_t>& triangle_labels() const { return labels_; }
+
+ private:
+  Mesh posed_mesh(int index) const;  // camera frame
+
+  Scenario scenario_;
+  std::unique_ptr<Body> body_;
+  SceneMesh scene_;  // chair frame
+  SequenceInfo info_;
+  int body_triangles_ = 0;
+  std::vector<int32_t> labels_;
+  mutable std::mutex cache_mutex_;  // the last posed mesh: frame(i) then mesh(i) poses once
+  mutable int cached_index_ = -1;
+  mutable Mesh cached_mesh_;
+};
+
+/// Loads the scenario (with `key=value` overrides) and makes its body (make_body).
+std::unique_ptr<SyntheticSequence> make_synthetic_sequence(
+    const std::string& scenario_path, const std::vector<std::string>& overrides = {});
+
+}  // namespace bathbench
