@@ -1,0 +1,63 @@
+#include "algorithms/pipeline/dynamic_path.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace bathbench {
+
+std::vector<PathPoint> transform_path(const std::vector<PathPoint>& path,
+                                      const Eigen::Isometry3d& T) {
+  std::vector<PathPoint> out = path;
+  for (PathPoint& p : out) {
+    p.position = T * p.position;
+    p.normal = (T.linear() * p.normal).normalized();
+  }
+  return out;
+}
+
+DynamicPath::DynamicPath(Backend& backend, const DynamicPathSettings& settings,
+                         std::vector<PathPoint> preset_camera, Cloud back0)
+    : backend_(backend),
+      settings_(settings),
+      preset_(std::move(preset_camera)),
+      path_(preset_),
+      reference_(std::move(back0)) {
+  if (reference_.points.empty()) throw std::invalid_argument("DynamicPath: frame 0 has no back");
+}
+
+FrameUpdate DynamicPath::update(const Cloud& back) {
+  FrameUpdate u;
+  const Eigen::Isometry3d guess = settings_.warm_start ? last_step_ : Eigen::Isometry3d::Identity();
+  // Eq. (20): the reference back (source) onto the new one (target): T_{m,ref}.
+  u.registration = backend_.align(reference_, back, guess);
+  u.T_step = u.registration.T_target_source;
+
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : reference_.points) centroid += p.cast<double>();
+  centroid /= static_cast<double>(reference_.points.size());
+  u.step_m = (u.T_step * centroid - centroid).norm();
+  u.step_deg = Eigen::AngleAxisd(u.T_step.linear()).angle() * 57.29577951308232;
+
+  if (!u.registration.converged) {
+    u.registration_failed = true;
+    u.status = u.registration.status.empty() ? "not converged" : u.registration.status;
+  } else if (u.step_m > settings_.max_step_m || u.step_deg > settings_.max_step_rotation_deg) {
+    u.jump_rejected = true;
+    std::ostringstream msg;
+    msg << "jump rejected: " << u.step_m * 1000.0 << " mm, " << u.step_deg << " deg";
+    u.status = msg.str();
+  } else {
+    // Eqs. (21)-(23): chain and move the preset path.
+    T_total_ = u.T_step * T_total_;
+    last_step_ = u.T_step;
+    path_ = transform_path(preset_, T_total_);
+    reference_ = back;
+    u.moved = true;
+    u.status = "ok";
+  }
+  u.T_total = T_total_;
+  return u;
+}
+
+}  // namespace bathbench

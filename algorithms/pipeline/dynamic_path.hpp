@@ -1,0 +1,58 @@
+#pragma once
+// Section 3.3: the dynamic path. Each new frame's back P_m is registered onto from the last
+// accepted frame's back (Eq. 20, P_m = T_{m-1,m} P_{m-1}), the transforms are chained (Eqs. 22-23,
+// T = prod T_{i-1,i}) and the preset path is moved with them (Eq. 21). A registration that fails
+// (status) or jumps further than the bounds leaves the path where it was and flags the frame.
+// Camera frame, metres.
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "algorithms/cloud.hpp"
+#include "algorithms/pipeline/bathing_path.hpp"
+#include "algorithms/registration/backend.hpp"
+
+namespace bathbench {
+
+struct DynamicPathSettings {
+  double max_step_m = 0.05;  ///< [m] largest accepted move of the back's centroid per step
+  double max_step_rotation_deg = 15.0;  ///< [deg] largest accepted rotation per step
+  bool warm_start = true;               ///< guess = the last accepted step (else identity)
+};
+
+struct FrameUpdate {
+  bool moved = false;                   ///< the path followed this frame
+  bool registration_failed = false;     ///< the backend's status was not ok
+  bool jump_rejected = false;           ///< the step exceeded max_step_m / max_step_rotation_deg
+  std::string status;                   ///< "ok", the backend's status, or the rejected jump
+  double step_m = 0.0, step_deg = 0.0;  ///< size of the proposed step
+  Eigen::Isometry3d T_step = Eigen::Isometry3d::Identity();   ///< T_{m,ref} proposed
+  Eigen::Isometry3d T_total = Eigen::Isometry3d::Identity();  ///< T_{m,0} after this frame
+  RegistrationResult registration;
+};
+
+class DynamicPath {
+ public:
+  /// `preset_camera`: the path of frame 0 in the camera frame; `back0`: frame 0's back.
+  DynamicPath(Backend& backend, const DynamicPathSettings& settings,
+              std::vector<PathPoint> preset_camera, Cloud back0);
+  /// Registers the new frame's back; moves the path unless the step is rejected.
+  FrameUpdate update(const Cloud& back);
+  const std::vector<PathPoint>& path() const { return path_; }
+  const Eigen::Isometry3d& T_total() const { return T_total_; }
+
+ private:
+  Backend& backend_;
+  DynamicPathSettings settings_;
+  std::vector<PathPoint> preset_;
+  std::vector<PathPoint> path_;
+  Cloud reference_;  // the last accepted frame's back
+  Eigen::Isometry3d T_total_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d last_step_ = Eigen::Isometry3d::Identity();
+};
+
+/// The path through T (positions and normals): T_target_source * path_source.
+std::vector<PathPoint> transform_path(const std::vector<PathPoint>& path,
+                                      const Eigen::Isometry3d& T);
+
+}  // namespace bathbench
