@@ -1,0 +1,111 @@
+// Section 3.3: the path follows chained registrations; failures and jumps leave it in place.
+#include <gtest/gtest.h>
+
+#include <deque>
+
+#include "algorithms/pipeline/dynamic_path.hpp"
+
+namespace bathbench {
+namespace {
+
+// A backend that answers from a script: the transform (and status) of each call, in order.
+class ScriptedBackend final : public Backend {
+ public:
+  std::deque<RegistrationResult> script;
+  std::vector<Eigen::Isometry3d> guesses;
+  std::string name() const override { return "scripted"; }
+  std::string label() const override { return "scripted"; }
+  std::string description() const override { return "test double"; }
+  SettingsTable& settings() override { return table_; }
+  RegistrationResult align(const Cloud&, const Cloud&, const Eigen::Isometry3d& guess) override {
+    guesses.push_back(guess);
+    RegistrationResult r = script.front();
+    script.pop_front();
+    return r;
+  }
+
+ private:
+  SettingsTable table_;
+};
+
+RegistrationResult ok_result(const Eigen::Isometry3d& T) {
+  RegistrationResult r;
+  r.T_target_source = T;
+  r.converged = true;
+  r.status = "ok";
+  return r;
+}
+
+Eigen::Isometry3d motion(double deg, const Eigen::Vector3d& axis, const Eigen::Vector3d& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(deg * M_PI / 180.0, axis.normalized()).toRotationMatrix();
+  T.translation() = t;
+  return T;
+}
+
+Cloud back_cloud() {
+  Cloud c;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) c.points.emplace_back(0.01f * i, 0.01f * j, 0.9f);
+  return c;
+}
+
+std::vector<PathPoint> preset() {
+  std::vector<PathPoint> p(3);
+  p[0].position = {0.0, 0.0, 0.9};
+  p[1].position = {0.05, 0.02, 0.88};
+  p[2].position = {0.1, 0.1, 0.92};
+  for (auto& q : p) q.normal = Eigen::Vector3d(0, 0, -1);
+  return p;
+}
+
+TEST(DynamicPath, ChainsTheStepsAndMovesPositionsAndNormals) {
+  ScriptedBackend backend;
+  const Eigen::Isometry3d A = motion(2.0, {0, 1, 0}, {0.005, 0, 0.002});
+  const Eigen::Isometry3d B = motion(-1.5, {1, 0, 1}, {0, 0.004, 0});
+  backend.script = {ok_result(A), ok_result(B)};
+  DynamicPath dyn(backend, DynamicPathSettings{}, preset(), back_cloud());
+  EXPECT_TRUE(dyn.update(back_cloud()).moved);
+  const FrameUpdate u = dyn.update(back_cloud());
+  ASSERT_TRUE(u.moved);
+  EXPECT_TRUE(u.T_total.isApprox(B * A, 1e-12));       // Eq. (23): T = T_{1,2} T_{0,1}
+  EXPECT_TRUE(backend.guesses[1].isApprox(A, 1e-12));  // warm start from the last step
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR((dyn.path()[i].position - B * A * preset()[i].position).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((dyn.path()[i].normal - (B * A).linear() * preset()[i].normal).norm(), 0.0, 1e-12);
+  }
+}
+
+TEST(DynamicPath, FailuresAndJumpsDoNotMoveThePath) {
+  ScriptedBackend backend;
+  const Eigen::Isometry3d A = motion(1.0, {0, 0, 1}, {0.003, 0, 0});
+  RegistrationResult failed = ok_result(motion(30.0, {0, 1, 0}, {0, 0, 0}));
+  failed.converged = false;
+  failed.status = "SAC-IA did not converge";
+  const RegistrationResult jump = ok_result(motion(0.0, {0, 1, 0}, {0.08, 0, 0}));  // 80 mm
+  const RegistrationResult turn = ok_result(motion(20.0, {0, 1, 0}, {0, 0, 0}));
+  backend.script = {ok_result(A), failed, jump, turn, ok_result(A)};
+  DynamicPathSettings s;
+  s.max_step_m = 0.05;
+  s.max_step_rotation_deg = 15.0;
+  DynamicPath dyn(backend, s, preset(), back_cloud());
+  ASSERT_TRUE(dyn.update(back_cloud()).moved);
+  const std::vector<PathPoint> before = dyn.path();
+  const FrameUpdate f = dyn.update(back_cloud());
+  EXPECT_FALSE(f.moved);
+  EXPECT_TRUE(f.registration_failed);
+  EXPECT_EQ(f.status, "SAC-IA did not converge");
+  const FrameUpdate j = dyn.update(back_cloud());
+  EXPECT_FALSE(j.moved);
+  EXPECT_TRUE(j.jump_rejected);
+  EXPECT_NEAR(j.step_m, 0.08, 1e-9);
+  const FrameUpdate r = dyn.update(back_cloud());
+  EXPECT_TRUE(r.jump_rejected);
+  EXPECT_NEAR(r.step_deg, 20.0, 1e-9);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(dyn.path()[i].position, before[i].position);
+  EXPECT_TRUE(dyn.update(back_cloud()).moved);
+  EXPECT_TRUE(dyn.T_total().isApprox(A * A, 1e-12));
+}
+
+}  // namespace
+}  // namespace bathbench
