@@ -297,6 +297,11 @@ void decode_ascii(const std::string& path, const std::string& bytes, const PcdHe
     const std::vector<std::string_view> tok = io_detail::split_ws(line);
     if (tok.empty()) continue;
     if (tok.size() != h.values_per_line) {
+      if (pos > bytes.size()) {
+        fail(path, "truncated: the last line (point " + std::to_string(i) + ") has " +
+                       std::to_string(tok.size()) + " of " + std::to_string(h.values_per_line) +
+                       " values");
+      }
       fail(path, "point " + std::to_string(i) + ": " + std::to_string(tok.size()) +
                      " values on its line, the header declares " +
                      std::to_string(h.values_per_line));
