@@ -1,7 +1,8 @@
 // PLY (Turk's polygon file format): a text header of elements and their properties, then the
 // elements in order as ascii tokens or packed binary (little- or big-endian). Point clouds read
-// the vertex element; meshes also the face element's index list. bathbench records an organized
-// cloud's shape and the sensor pose in obj_info lines, which other tools ignore.
+// the vertex element; meshes also the face element's index list. An organized cloud's shape is
+// in obj_info num_cols / num_rows lines as PCL writes them; the sensor pose in an obj_info
+// viewpoint line of bathbench's own, which other tools ignore.
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -39,7 +40,7 @@ struct PlyHeader {
   PlyFormat format = PlyFormat::kAscii;
   std::vector<PlyElement> elements;
   std::size_t data_offset = 0;
-  uint64_t org_width = 0, org_height = 0;  ///< obj_info width W height H
+  uint64_t org_width = 0, org_height = 0;  ///< obj_info num_cols W, num_rows H
   bool has_viewpoint = false;
   float viewpoint[7] = {0, 0, 0, 1, 0, 0, 0};
 };
@@ -96,9 +97,10 @@ PlyHeader parse_header(const std::string& path, const std::string& bytes) {
     if (key == "comment") continue;
     if (key == "obj_info") {
       uint64_t w = 0, hh = 0;
-      if (tok.size() == 5 && tok[1] == "width" && tok[3] == "height" &&
-          io_detail::parse_u64(tok[2], &w) && io_detail::parse_u64(tok[4], &hh)) {
+      // PCL's convention for an organized cloud: obj_info num_cols W / obj_info num_rows H.
+      if (tok.size() == 3 && tok[1] == "num_cols" && io_detail::parse_u64(tok[2], &w)) {
         h.org_width = w;
+      } else if (tok.size() == 3 && tok[1] == "num_rows" && io_detail::parse_u64(tok[2], &hh)) {
         h.org_height = hh;
       } else if (tok.size() == 9 && tok[1] == "viewpoint") {
         for (int i = 0; i < 7; ++i) {
@@ -310,7 +312,7 @@ PointTable read_ply(const std::string& path) {
   if (h.org_height > 1) {
     uint64_t wh = 0;
     if (!io_detail::mul_u64(h.org_width, h.org_height, &wh) || wh != n) {
-      fail(path, "obj_info width * height (" + std::to_string(h.org_width) + " * " +
+      fail(path, "obj_info num_cols * num_rows (" + std::to_string(h.org_width) + " * " +
                      std::to_string(h.org_height) + ") != vertex count " + std::to_string(n));
     }
     width = static_cast<uint32_t>(h.org_width);
@@ -388,7 +390,8 @@ void write_ply(const std::string& path, const PointTable& cloud, PlyEncoding enc
   const bool truth = cloud.has_ground_truth();
   std::string out = header_start(encoding);
   if (height > 1) {
-    out += "obj_info width " + std::to_string(width) + " height " + std::to_string(height) + "\n";
+    out += "obj_info num_cols " + std::to_string(width) + "\nobj_info num_rows " +
+           std::to_string(height) + "\n";
   }
   out += "obj_info viewpoint";
   const Eigen::Vector3f& o = cloud.sensor_origin;

@@ -1,2 +1,7 @@
 # Tests of datasets/io (PCD, PLY, LZF, atomic files) and datasets/recorded.
 bathbench_test(test_io_cloud SOURCES test_cloud_io.cpp test_lzf.cpp LIBS bathbench_io)
+
+# PCL interop: the top-level find_package(PCL) does not list `io`, so it is asked for here.
+find_package(PCL REQUIRED COMPONENTS io)
+bathbench_test(test_io_pcl_interop SOURCES test_pcl_interop.cpp
+               LIBS bathbench_io bathbench_pcl ${PCL_IO_LIBRARIES})

@@ -436,9 +436,10 @@ TEST(CloudIo, BadPlyHeaders) {
       {"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int "
        "vertex_indices\nend_header\n3 0 1 2\n",
        "no vertex element"},
-      {"ply\nformat ascii 1.0\nobj_info width 3 height 2\nelement vertex 2\nproperty float x\n"
+      {"ply\nformat ascii 1.0\nobj_info num_cols 3\nobj_info num_rows 2\nelement vertex "
+       "2\nproperty float x\n"
        "property float y\nproperty float z\nend_header\n1 2 3\n4 5 6\n",
-       "obj_info width * height"},
+       "obj_info num_cols * num_rows"},
   };
   for (const auto& [bytes, message] : cases) {
     write_bytes(path, bytes);
