@@ -5,3 +5,5 @@ bathbench_test(test_io_cloud SOURCES test_cloud_io.cpp test_lzf.cpp LIBS bathben
 find_package(PCL REQUIRED COMPONENTS io)
 bathbench_test(test_io_pcl_interop SOURCES test_pcl_interop.cpp
                LIBS bathbench_io bathbench_pcl ${PCL_IO_LIBRARIES})
+
+bathbench_test(test_io_recorded SOURCES test_recorded.cpp LIBS bathbench_recorded PNG::PNG)
