@@ -7,3 +7,10 @@ bathbench_test(test_io_pcl_interop SOURCES test_pcl_interop.cpp
                LIBS bathbench_io bathbench_pcl ${PCL_IO_LIBRARIES})
 
 bathbench_test(test_io_recorded SOURCES test_recorded.cpp LIBS bathbench_recorded PNG::PNG)
+
+# Open3D interop, when Open3D is installed (libopen3d-dev).
+find_package(Open3D QUIET)
+if(Open3D_FOUND)
+  bathbench_test(test_io_open3d_interop SOURCES test_open3d_interop.cpp
+                 LIBS bathbench_io Open3D::Open3D)
+endif()
