@@ -8,7 +8,7 @@ target_include_directories(bathbench_render PUBLIC ${PROJECT_SOURCE_DIR})
 # OSMesa carries the GL entry points itself; never put libGL before it (garbage images, silently).
 target_link_libraries(bathbench_render
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::OSMESA PNG::PNG bathbench_warnings)
+  PRIVATE PkgConfig::OSMESA PNG::PNG bathbench_io bathbench_warnings)
 
 if(BATHBENCH_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_render.cpp)
   find_package(benchmark REQUIRED)

@@ -13,11 +13,15 @@ std::string to_string(View view) {
 View view_from_string(const std::string& name) {
   if (name == "back") return View::back;
   if (name == "side") return View::side;
-  throw std::invalid_argument("view: expected back or side, got '" + name + "'");
+  if (name == "back_and_side") return View::back_and_side;
+  throw std::invalid_argument("view: expected back, side or back_and_side, got '" + name + "'");
 }
 
 ViewAxes view_axes(View view, DataFrame frame) {
   using V = Eigen::Vector3f;
+  if (view == View::back_and_side) {
+    throw std::invalid_argument("view_axes: back_and_side is two views, ask for each");
+  }
   if (frame == DataFrame::camera) {
     // Optical frame: x right, y down, z forward; the person faces +z, so their right is +x.
     if (view == View::back) return {V(1, 0, 0), V(0, -1, 0), V(0, 0, 1)};

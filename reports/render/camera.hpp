@@ -18,17 +18,20 @@
 namespace bathbench::render {
 
 enum class DataFrame { camera, chair };
-enum class View { back, side };
+/// back_and_side renders the two views as panels, each framed on its own: the back view on the
+/// left in 60 % of the width, the side view on the right in the rest.
+enum class View { back, side, back_and_side };
 
 std::string to_string(View view);
-View view_from_string(const std::string& name);  ///< "back" | "side"; throws std::invalid_argument
+/// "back" | "side" | "back_and_side"; throws std::invalid_argument
+View view_from_string(const std::string& name);
 
 /// A view direction in the data frame: the image's right, the image's up, and the direction the
 /// viewer looks (all unit, right-handed: right × up = −forward).
 struct ViewAxes {
   Eigen::Vector3f right, up, forward;
 };
-ViewAxes view_axes(View view, DataFrame frame);
+ViewAxes view_axes(View view, DataFrame frame);  ///< back or side only
 
 /// Orthographic window in view coordinates that holds the given points with a margin, widened to
 /// the image's aspect ratio.

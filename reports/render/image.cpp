@@ -2,30 +2,11 @@
 
 #include <png.h>
 
-#include <cstdio>
-#include <fstream>
+#include "datasets/io/atomic_file.hpp"
+
 #include <stdexcept>
 
 namespace bathbench::render {
-namespace {
-
-// Temporary file beside the target, renamed over it when complete (DESIGN.md, failure).
-void write_bytes_atomically(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot open for writing");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw std::runtime_error(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename temporary file");
-  }
-}
-
-}  // namespace
-
 std::string encode_png(const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
@@ -68,7 +49,7 @@ Image decode_png(const std::string& bytes) {
 }
 
 void write_png(const std::string& path, const Image& image) {
-  write_bytes_atomically(path, encode_png(image));
+  write_file_atomically(path, encode_png(image));
 }
 
 }  // namespace bathbench::render

@@ -41,6 +41,7 @@ void draw_layer(const PointLayer& layer) {
   }
   static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "packed points");
   static_assert(sizeof(Rgb) == 3, "packed colours");
+  if (layer.draw_on_top) glDisable(GL_DEPTH_TEST);
   glPointSize(layer.point_size_px);
   glEnableClientState(GL_VERTEX_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, layer.points.data());
@@ -53,6 +54,7 @@ void draw_layer(const PointLayer& layer) {
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(layer.points.size()));
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
+  glEnable(GL_DEPTH_TEST);
 }
 
 void draw_line(const Polyline& line) {
@@ -102,6 +104,23 @@ void draw_scale_bar(const ScaleBar& bar, int x0, int w, int width, int height) {
   glEnable(GL_DEPTH_TEST);
 }
 
+// A light grey vertical rule between two panels, at pixel column x.
+void draw_separator(int x, int width, int height) {
+  glDisable(GL_DEPTH_TEST);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, 0, height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glColor3ub(200, 200, 200);
+  glLineWidth(1.0f);
+  glBegin(GL_LINES);
+  glVertex2f(static_cast<float>(x) + 0.5f, 0.0f);
+  glVertex2f(static_cast<float>(x) + 0.5f, static_cast<float>(height));
+  glEnd();
+  glEnable(GL_DEPTH_TEST);
+}
+
 }  // namespace
 
 Image render(const Scene& scene, const RenderOptions& options) {
@@ -129,20 +148,35 @@ Image render(const Scene& scene, const RenderOptions& options) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
 
-  // The content gets the image less the scale bar's column (bar plus a gap either side).
+  // The content gets the image less the scale bar's column (bar plus a gap either side); with
+  // two views, each gets half of it.
   const int bar_cols = scene.has_scale_bar ? options.scale_bar_width_px * 2 + 12 : 0;
-  const int content_w = std::max(1, w - bar_cols);
-  glViewport(0, 0, content_w, h);
-  const ViewAxes axes = view_axes(options.view, options.frame);
-  const Framing f =
-      frame_points(all_vertices(scene), axes, static_cast<float>(content_w) / static_cast<float>(h),
-                   options.margin);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(f.left, f.right, f.bottom, f.top, f.near_m, f.far_m);
-  load_view_matrix(axes, f.centre);
-  for (const auto& layer : scene.layers) draw_layer(layer);
-  for (const auto& line : scene.lines) draw_line(line);
+  const int content_w = std::max(2, w - bar_cols);
+  std::vector<View> panels{options.view};
+  if (options.view == View::back_and_side) panels = {View::back, View::side};
+  // Two views: the back panel gets 60 % of the width, the side panel (a thin profile) the rest.
+  std::vector<int> panel_x{0}, panel_w{content_w};
+  if (panels.size() == 2) {
+    panel_w = {content_w * 3 / 5, content_w - content_w * 3 / 5};
+    panel_x = {0, panel_w[0]};
+  }
+  const std::vector<Eigen::Vector3f> vertices = all_vertices(scene);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    glViewport(panel_x[i], 0, panel_w[i], h);
+    const ViewAxes axes = view_axes(panels[i], options.frame);
+    const Framing f = frame_points(
+        vertices, axes, static_cast<float>(panel_w[i]) / static_cast<float>(h), options.margin);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(f.left, f.right, f.bottom, f.top, f.near_m, f.far_m);
+    load_view_matrix(axes, f.centre);
+    for (const auto& layer : scene.layers) draw_layer(layer);
+    for (const auto& line : scene.lines) draw_line(line);
+  }
+  if (panels.size() > 1) {
+    glViewport(0, 0, w, h);
+    draw_separator(panel_x[1], w, h);
+  }
 
   if (scene.has_scale_bar) {
     glViewport(0, 0, w, h);

@@ -17,6 +17,7 @@ struct PointLayer {
   Rgb color;                            ///< used when colors is empty
   std::vector<Rgb> colors;              ///< one per point, or empty for the layer colour
   float point_size_px = 3.0f;           ///< [px] side of the square drawn per point
+  bool draw_on_top = false;             ///< ignore depth (markers that nothing may hide)
 };
 
 struct Polyline {

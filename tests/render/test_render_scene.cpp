@@ -26,8 +26,8 @@ std::vector<Eigen::Vector3f> patch(float cx, float cy, float z) {
 
 Scene known_scene() {
   Scene s;
-  s.layers.push_back({patch(-0.3f, 0.0f, 1.0f), kRed, {}, 4.0f});
-  s.layers.push_back({patch(0.3f, 0.0f, 1.0f), kBlue, {}, 4.0f});
+  s.layers.push_back({patch(-0.3f, 0.0f, 1.0f), kRed, {}, 4.0f, false});
+  s.layers.push_back({patch(0.3f, 0.0f, 1.0f), kBlue, {}, 4.0f, false});
   // Camera y is down: y = +0.3 is below the clouds in the back view.
   s.lines.push_back({{{-0.4f, 0.3f, 1.0f}, {0.4f, 0.3f, 1.0f}}, kBlack, 3.0f, false});
   return s;
@@ -133,8 +133,8 @@ TEST(RenderScene, SideViewLooksFromThePersonsRight) {
   // Camera frame: a red point near the camera (z = 0.9) and a blue one far (z = 1.1). From the
   // person's right, the camera side (their back) is on the image's left.
   Scene s;
-  s.layers.push_back({{{0.f, 0.f, 0.9f}}, kRed, {}, 9.0f});
-  s.layers.push_back({{{0.f, 0.f, 1.1f}}, kBlue, {}, 9.0f});
+  s.layers.push_back({{{0.f, 0.f, 0.9f}}, kRed, {}, 9.0f, false});
+  s.layers.push_back({{{0.f, 0.f, 1.1f}}, kBlue, {}, 9.0f, false});
   RenderOptions o = options();
   o.view = View::side;
   const Pixel red = project({0.f, 0.f, 0.9f}, s, o);
@@ -174,7 +174,7 @@ TEST(RenderScene, EmptySceneIsBackgroundAndBadSizesThrow) {
   bad.width_px = 0;
   EXPECT_THROW(render(Scene{}, bad), std::invalid_argument);
   Scene mismatched;
-  mismatched.layers.push_back({{{0.f, 0.f, 1.f}}, kRed, {kRed, kBlue}, 3.0f});
+  mismatched.layers.push_back({{{0.f, 0.f, 1.f}}, kRed, {kRed, kBlue}, 3.0f, false});
   EXPECT_THROW(render(mismatched, options()), std::invalid_argument);
 }
 

@@ -1,0 +1,19 @@
+# reports/html/: the paper's figures (through bathbench_render) and the self-contained
+# report.html. Included either from reports/render/CMakeLists.txt or by reports/CMakeLists.txt;
+# whichever comes second returns here.
+if(TARGET bathbench_report)
+  return()
+endif()
+add_library(bathbench_report
+  ${CMAKE_CURRENT_LIST_DIR}/demo.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/figures.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/markdown.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/report_html.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/svg_chart.cpp)
+target_include_directories(bathbench_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bathbench_report
+  PUBLIC bathbench_render nlohmann_json::nlohmann_json Eigen3::Eigen
+  PRIVATE bathbench_io bathbench_warnings)
+
+add_executable(report_demo ${CMAKE_CURRENT_LIST_DIR}/demo_main.cpp)
+target_link_libraries(report_demo PRIVATE bathbench_report bathbench_warnings)

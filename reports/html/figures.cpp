@@ -1,0 +1,257 @@
+#include "reports/html/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "datasets/io/atomic_file.hpp"
+#include "reports/render/colormap.hpp"
+#include "reports/render/renderer.hpp"
+
+namespace bathbench::report {
+namespace {
+
+using render::PointLayer;
+using render::Polyline;
+using render::Rgb;
+using render::Scene;
+using render::View;
+
+// Colours named in the captions; keep the two in step.
+constexpr Rgb kGreen{0, 170, 0}, kRed{220, 30, 30}, kBlue{30, 60, 230}, kBlack{0, 0, 0},
+    kGrey{175, 175, 175}, kLightGrey{205, 205, 205};
+// Okabe–Ito colours for the four regions and the waist line (distinct for colour-blind readers).
+constexpr Rgb kUpperLeft{0, 158, 115}, kUpperRight{213, 94, 0}, kLowerLeft{0, 114, 178},
+    kLowerRight{230, 159, 0}, kWaist{204, 121, 167};
+
+std::string view_words(View view) {
+  switch (view) {
+    case View::back:
+      return "Back view: from behind, as the camera sees it (the person's right on the right).";
+    case View::side:
+      return "Side view: from the person's right (their back on the left, front on the right).";
+    case View::back_and_side:
+      break;
+  }
+  return "Left: back view, from behind as the camera sees it. Right: side view from the person's "
+         "right (their back on the left of that panel).";
+}
+
+std::string who(const FigureLabel& l) {
+  std::string s;
+  for (const std::string* part : {&l.posture, &l.subject, &l.backend}) {
+    if (part->empty()) continue;
+    if (!s.empty()) s += " · ";
+    s += *part;
+  }
+  return s;
+}
+
+render::RenderOptions options_for(View view, const FigureStyle& style, bool scale_bar) {
+  render::RenderOptions o;
+  o.view = view;
+  o.frame = style.frame;
+  const bool two = view == View::back_and_side;
+  o.height_px = style.height_px > 0 ? style.height_px : (two ? 280 : 400);
+  const int content = two ? o.height_px * 3 / 2 : o.height_px;
+  o.width_px = style.width_px > 0 ? style.width_px
+                                  : content + (scale_bar ? o.scale_bar_width_px * 2 + 12 : 0);
+  return o;
+}
+
+PointLayer layer(const Points& p, Rgb c, float size) {
+  return {p, c, {}, size, false};
+}
+
+Points transformed(const Points& p, const Eigen::Isometry3d& T) {
+  const Eigen::Isometry3f Tf = T.cast<float>();
+  Points out;
+  out.reserve(p.size());
+  for (const auto& x : p) out.push_back(Tf * x);
+  return out;
+}
+
+// Writes the PNG and its sidecar; makes the folder if needed.
+FigureInfo finish(const std::string& png_path, const Scene& scene, const render::RenderOptions& o,
+                  FigureInfo info, const FigureLabel& label, nlohmann::json extra) {
+  const std::filesystem::path p(png_path);
+  if (p.extension() != ".png") {
+    throw std::invalid_argument("figure: path must end in .png, got '" + png_path + "'");
+  }
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  render::render_to_png(png_path, scene, o);
+  info.png_path = png_path;
+  nlohmann::json j = {{"format", "bathbench.figure/1"},    {"kind", info.kind},
+                      {"file", p.filename().string()},     {"title", info.title},
+                      {"caption", info.caption},           {"posture", label.posture},
+                      {"subject", label.subject},          {"backend", label.backend},
+                      {"view", render::to_string(o.view)}, {"width_px", o.width_px},
+                      {"height_px", o.height_px}};
+  if (!extra.is_null()) j["data"] = std::move(extra);
+  std::filesystem::path side = p;
+  side.replace_extension(".json");
+  write_file_atomically(side.string(), j.dump(2) + "\n");
+  return info;
+}
+
+std::string with_note(std::string caption, const FigureLabel& label) {
+  if (!label.note.empty()) caption += " " + label.note;
+  return caption;
+}
+
+std::string mm(double v) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(v < 10.0 ? 2 : 1);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::string figure_path(const std::string& out_dir, const std::string& kind,
+                        const FigureLabel& label) {
+  std::string name = kind;
+  for (const std::string* part : {&label.posture, &label.subject, &label.backend}) {
+    if (part->empty()) continue;
+    std::string clean;
+    for (char c : *part) {
+      const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.';
+      clean += ok ? c : '-';
+    }
+    name += "_" + clean;
+  }
+  return (std::filesystem::path(out_dir) / "images" / (name + ".png")).string();
+}
+
+FigureInfo write_pair_figure(const std::string& png_path, const Points& source,
+                             const Points& target, const Eigen::Isometry3d& T_target_source,
+                             View view, const FigureLabel& label, const FigureStyle& style) {
+  const float s = style.point_size_px;
+  Scene scene;
+  // The depth test decides what is in front; on exact ties the earlier layer wins.
+  scene.layers.push_back(layer(source, kGreen, s));
+  scene.layers.push_back(layer(target, kRed, s));
+  scene.layers.push_back(layer(transformed(source, T_target_source), kBlue, s));
+  FigureInfo info;
+  info.kind = "pair";
+  info.title = "Alignment: " + who(label);
+  info.caption = with_note(
+      "Green: source back before motion. Red: target back after motion. Blue: the source moved "
+      "by the estimated T_target_source; where the alignment is good the blue covers the red. " +
+          view_words(view),
+      label);
+  return finish(png_path, scene, options_for(view, style, false), info, label,
+                {{"n_source", source.size()}, {"n_target", target.size()}});
+}
+
+FigureInfo write_back_figure(const std::string& png_path, const Points& body, const Points& back,
+                             View view, const FigureLabel& label, const FigureStyle& style) {
+  Scene scene;
+  // The back is usually a subset of the body at the same coordinates: drawn first, it wins the
+  // depth ties (GL_LESS), so it shows blue.
+  scene.layers.push_back(layer(back, kBlue, style.point_size_px));
+  scene.layers.push_back(layer(body, kBlack, style.point_size_px));
+  FigureInfo info;
+  info.kind = "back";
+  info.title = "Back recognition: " + who(label);
+  info.caption = with_note(
+      "Black: the preprocessed body. Blue: the points recognised as the back. " + view_words(view),
+      label);
+  return finish(png_path, scene, options_for(view, style, false), info, label,
+                {{"n_body", body.size()}, {"n_back", back.size()}});
+}
+
+FigureInfo write_regions_figure(const std::string& png_path, const RegionFigureInput& r, View view,
+                                const FigureLabel& label, const FigureStyle& style) {
+  const float s = style.point_size_px;
+  Scene scene;
+  scene.layers.push_back(layer(r.upper_left, kUpperLeft, s));
+  scene.layers.push_back(layer(r.upper_right, kUpperRight, s));
+  scene.layers.push_back(layer(r.lower_left, kLowerLeft, s));
+  scene.layers.push_back(layer(r.lower_right, kLowerRight, s));
+  scene.layers.push_back(layer(r.other, kLightGrey, s));
+  scene.lines.push_back({r.spine_line, kBlack, 3.0f, true});
+  scene.lines.push_back({r.waist_line, kWaist, 3.0f, true});
+  // Key points as big black squares that nothing hides.
+  scene.layers.push_back({r.key_points, kBlack, {}, 4.0f * s + 3.0f, true});
+  FigureInfo info;
+  info.kind = "regions";
+  info.title = "Back regions: " + who(label);
+  info.caption = with_note(
+      "Left and right are the person's. Bluish green: upper left. Vermillion: upper right. Blue: "
+      "lower left. Orange: lower right. Black line: the spine line x_centre (Eq. 14). Pink line: "
+      "the waist line y_w. Black squares: hip and shoulder points. Light grey: body outside the "
+      "back. " +
+          view_words(view),
+      label);
+  return finish(png_path, scene, options_for(view, style, false), info, label,
+                {{"n_upper_left", r.upper_left.size()},
+                 {"n_upper_right", r.upper_right.size()},
+                 {"n_lower_left", r.lower_left.size()},
+                 {"n_lower_right", r.lower_right.size()}});
+}
+
+FigureInfo write_path_figure(const std::string& png_path, const Points& back,
+                             const Points& preset_path, const Points& dynamic_path, View view,
+                             const FigureLabel& label, const FigureStyle& style) {
+  Scene scene;
+  scene.layers.push_back(layer(back, kGrey, style.point_size_px));
+  // Paths on top of the skin they lie on, as lines with their points marked.
+  scene.lines.push_back({preset_path, kBlack, 2.0f, true});
+  scene.lines.push_back({dynamic_path, kRed, 2.0f, true});
+  FigureInfo info;
+  info.kind = "path";
+  info.title = "Bathing path: " + who(label);
+  info.caption = with_note(
+      "Black: the preset path. Red: the dynamic path, moved with the tracked back. Grey: the back "
+      "the dynamic path belongs to. " +
+          view_words(view),
+      label);
+  return finish(png_path, scene, options_for(view, style, false), info, label,
+                {{"n_preset", preset_path.size()}, {"n_dynamic", dynamic_path.size()}});
+}
+
+FigureInfo write_error_figure(const std::string& png_path, const Points& points,
+                              const std::vector<float>& errors_mm, View view,
+                              const FigureLabel& label, const FigureStyle& style,
+                              const ErrorRange& range) {
+  if (errors_mm.size() != points.size()) {
+    throw std::invalid_argument("write_error_figure: " + std::to_string(errors_mm.size()) +
+                                " errors for " + std::to_string(points.size()) + " points");
+  }
+  float lo = range.min_mm, hi = range.max_mm;
+  if (!(hi > lo)) {
+    lo = errors_mm.empty() ? 0.0f : *std::min_element(errors_mm.begin(), errors_mm.end());
+    hi = errors_mm.empty() ? 0.0f : *std::max_element(errors_mm.begin(), errors_mm.end());
+  }
+  double sum = 0.0, sum2 = 0.0;
+  for (float e : errors_mm) {
+    sum += e;
+    sum2 += static_cast<double>(e) * e;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(errors_mm.size(), 1));
+  Scene scene;
+  scene.layers.push_back(
+      {points, {}, render::colorize(errors_mm, lo, hi), style.point_size_px, false});
+  scene.has_scale_bar = true;
+  scene.scale_bar.colors = render::viridis_ramp(128);
+  FigureInfo info;
+  info.kind = "error";
+  info.title = "Per-point error: " + who(label);
+  info.caption = with_note("Colour: the error of each back point, from " + mm(lo) +
+                               " mm (dark blue, bottom of the bar) to " + mm(hi) +
+                               " mm (yellow, top of the bar); mean " + mm(sum / n) + " mm, RMSE " +
+                               mm(std::sqrt(sum2 / n)) + " mm. " + view_words(view),
+                           label);
+  return finish(png_path, scene, options_for(view, style, true), info, label,
+                {{"min_mm", lo},
+                 {"max_mm", hi},
+                 {"mean_mm", sum / n},
+                 {"rmse_mm", std::sqrt(sum2 / n)},
+                 {"n_points", points.size()}});
+}
+
+}  // namespace bathbench::report

@@ -1,0 +1,85 @@
+#pragma once
+// The paper's figures, drawn from plain points (metres, one data frame, the camera frame unless
+// FigureStyle says otherwise). Each call writes PNG_PATH and, beside it, PNG_PATH with ".json"
+// for ".png": a sidecar (format bathbench.figure/1) with the title, the caption that says what
+// every colour means, and the labels, which write_report_html() collects from DIR/images/.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "reports/render/camera.hpp"
+
+namespace bathbench::report {
+
+using Points = std::vector<Eigen::Vector3f>;
+
+/// Who and what a figure shows; used in titles, captions, ordering and file names.
+struct FigureLabel {
+  std::string posture;  ///< e.g. "tilt"
+  std::string subject;  ///< e.g. "s1"
+  std::string backend;  ///< backend name or variant, e.g. "paper"
+  std::string note;     ///< optional extra words for the caption (e.g. "frame 0 → 29")
+};
+
+struct FigureStyle {
+  render::DataFrame frame = render::DataFrame::camera;  ///< frame of every point passed in
+  int width_px = 0;   ///< [px] 0: from the height (1.5 × for two views) plus the scale bar
+  int height_px = 0;  ///< [px] 0: 280 for two views (three fit a row), 400 for one
+  float point_size_px = 2.0f;  ///< [px]
+};
+
+/// What was written, as the sidecar holds it.
+struct FigureInfo {
+  std::string kind;  ///< pair | back | regions | path | error
+  std::string png_path;
+  std::string title;
+  std::string caption;
+};
+
+/// DIR/images/<kind>_<posture>_<subject>_<backend>.png with empty parts left out: the name the
+/// harness should use so that shards and merges do not collide.
+std::string figure_path(const std::string& out_dir, const std::string& kind,
+                        const FigureLabel& label);
+
+/// Figure 10 analogue: source before motion green, target after motion red, source moved by
+/// T_target_source blue. A good alignment hides the red under the blue.
+FigureInfo write_pair_figure(const std::string& png_path, const Points& source,
+                             const Points& target, const Eigen::Isometry3d& T_target_source,
+                             render::View view = render::View::back_and_side,
+                             const FigureLabel& label = {}, const FigureStyle& style = {});
+
+/// Figure 9 analogue: the preprocessed body black, the recognised back blue.
+FigureInfo write_back_figure(const std::string& png_path, const Points& body, const Points& back,
+                             render::View view = render::View::back, const FigureLabel& label = {},
+                             const FigureStyle& style = {});
+
+/// Figure 5 analogue. Left and right are the person's (the image's, in the back view).
+struct RegionFigureInput {
+  Points upper_left, upper_right, lower_left, lower_right;  ///< back points of each region
+  Points spine_line;  ///< polyline along x_centre (Eq. 14), e.g. hip to shoulder height
+  Points waist_line;  ///< optional polyline at y_w
+  Points key_points;  ///< optional: hip and shoulder points (Section 3.1)
+  Points other;       ///< optional: body points outside the back
+};
+FigureInfo write_regions_figure(const std::string& png_path, const RegionFigureInput& regions,
+                                render::View view = render::View::back,
+                                const FigureLabel& label = {}, const FigureStyle& style = {});
+
+/// Figure 13 analogue: the preset path black, the dynamic (moved) path red, over the back grey.
+FigureInfo write_path_figure(const std::string& png_path, const Points& back,
+                             const Points& preset_path, const Points& dynamic_path,
+                             render::View view = render::View::back_and_side,
+                             const FigureLabel& label = {}, const FigureStyle& style = {});
+
+/// Per-point error on the back, viridis from min (dark blue) to max (yellow), with a scale bar.
+/// The range is the errors' own min..max unless both limits are given (max > min).
+struct ErrorRange {
+  float min_mm = 0.0f, max_mm = 0.0f;
+};
+FigureInfo write_error_figure(const std::string& png_path, const Points& points,
+                              const std::vector<float>& errors_mm,
+                              render::View view = render::View::back, const FigureLabel& label = {},
+                              const FigureStyle& style = {}, const ErrorRange& range = {});
+
+}  // namespace bathbench::report
