@@ -1,0 +1,170 @@
+#include "algorithms/registration/coarse_fine.hpp"
+
+#include <pcl/common/io.h>
+
+#include "algorithms/registration/stopwatch.hpp"
+
+namespace bathbench {
+namespace {
+
+constexpr std::size_t kMinPoints = 30;  // below this no stage gives a meaningful answer
+
+Eigen::Isometry3d to_isometry(const Eigen::Matrix4f& T) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.matrix() = T.cast<double>();
+  // Re-orthonormalise: float round-off must not leave a slightly non-rigid matrix.
+  const Eigen::Quaterniond q(out.linear());
+  out.linear() = q.normalized().toRotationMatrix();
+  return out;
+}
+
+stages::PointCloud::Ptr select(const stages::PointCloud::Ptr& cloud, const std::vector<int>& ids) {
+  stages::PointCloud::Ptr out(new stages::PointCloud);
+  pcl::copyPointCloud(*cloud, ids, *out);
+  return out;
+}
+
+// The fine stage on clouds already converted; fills the fine fields of `result`.
+void run_fine(const stages::PointCloud::Ptr& source, const stages::PointCloud::Ptr& target,
+              const Eigen::Isometry3d& guess, const CoarseFineSettings& s,
+              RegistrationResult& result) {
+  Stopwatch watch;
+  const auto fine_source = stages::voxel_downsample(source, s.fine_voxel_m);
+  const auto fine_target = stages::voxel_downsample(target, s.fine_voxel_m);
+  result.stages.downsample_s += watch.lap();
+  const auto icp = point_to_point_icp(fine_source, fine_target, guess, s.icp);
+  result.stages.fine_s = watch.lap();
+  result.T_target_source = icp.T_target_source;
+  result.iterations = icp.iterations;
+  result.n_source = static_cast<int>(fine_source->size());
+  result.n_target = static_cast<int>(fine_target->size());
+  result.fitness_m = icp.rmse_m;
+  result.converged = icp.converged;
+  result.status = icp.converged ? "ok" : "ICP did not converge";
+}
+
+}  // namespace
+
+void bind_fine(SettingsTable& table, CoarseFineSettings& s) {
+  table.add("fine_voxel_m", &s.fine_voxel_m, "m",
+            "voxel edge for ICP (0 = full resolution); finer than voxel_m because point-to-point "
+            "ICP slides along a smooth back at 10 mm");
+  table.add("icp_max_correspondence_m", &s.icp.max_correspondence_m, "m",
+            "ICP ignores pairs farther apart than this");
+  table.add("icp_max_iterations", &s.icp.max_iterations, "", "ICP iteration cap (Eq. 9)");
+  table.add("icp_translation_epsilon_m", &s.icp.translation_epsilon_m, "m",
+            "ICP stops when a step moves less than this (and turns less than the next)");
+  table.add("icp_rotation_epsilon_rad", &s.icp.rotation_epsilon_rad, "rad",
+            "ICP stops when a step turns less than this (and moves less than the last)");
+  table.add("icp_anderson_window", &s.icp.anderson_window, "",
+            "steps the Anderson acceleration of ICP extrapolates over (0 = plain ICP); "
+            "plain point-to-point ICP creeps along a smooth back");
+}
+
+void bind_coarse_fine(SettingsTable& table, CoarseFineSettings& s, Descriptor descriptor,
+                      Keypoints keypoints) {
+  table.add("voxel_m", &s.voxel_m, "m", "voxel edge of the coarse stage (Eq. 3)");
+  table.add("normal_radius_m", &s.normal_radius_m, "m",
+            "radius of the normal estimate, oriented toward the sensor");
+  if (keypoints == Keypoints::kIss) {
+    table.add("iss_salient_radius_m", &s.iss.salient_radius_m, "m", "ISS radius r (Eqs. 4-5)");
+    table.add("iss_non_max_radius_m", &s.iss.non_max_radius_m, "m",
+              "ISS non-maximum suppression radius");
+    table.add("iss_delta1", &s.iss.delta1, "", "ISS threshold: lambda2/lambda1 <= delta1 (Eq. 6)");
+    table.add("iss_delta2", &s.iss.delta2, "", "ISS threshold: lambda3/lambda2 <= delta2 (Eq. 6)");
+    table.add("iss_min_neighbors", &s.iss.min_neighbors, "", "ISS needs this many neighbours");
+  }
+  table.add("feature_radius_m", &s.feature_radius_m, "m",
+            descriptor == Descriptor::kFpfh ? "FPFH radius (Eq. 7)" : "3DSC outer radius");
+  if (descriptor == Descriptor::kShapeContext) {
+    table.add("sc_min_radius_m", &s.sc_min_radius_m, "m", "3DSC innermost shell radius");
+    table.add("sc_density_radius_m", &s.sc_density_radius_m, "m", "3DSC local density radius");
+  }
+  table.add("sac_min_sample_distance_m", &s.sac.min_sample_distance_m, "m",
+            "SAC-IA samples lie at least this far apart");
+  table.add("sac_huber_threshold_m", &s.sac.huber_threshold_m, "m",
+            "t_e of the Huber error (Eq. 8)");
+  table.add("sac_max_iterations", &s.sac.max_iterations, "", "SAC-IA hypotheses drawn");
+  table.add("sac_samples", &s.sac.samples, "", "points per SAC-IA hypothesis");
+  table.add("sac_k_correspondences", &s.sac.k_correspondences, "",
+            "a sample's match is drawn among this many nearest features");
+  table.add("seed", &s.sac.seed, "", "seed of SAC-IA's sampling");
+  bind_fine(table, s);
+  table.add("threads", &s.threads, "", "threads for normals and descriptors");
+}
+
+RegistrationResult align_fine_only(const Cloud& source, const Cloud& target,
+                                   const Eigen::Isometry3d& T_guess, const CoarseFineSettings& s) {
+  Stopwatch total;
+  RegistrationResult result;
+  const auto src = stages::to_pcl(source, kMinPoints, "source");
+  const auto tgt = stages::to_pcl(target, kMinPoints, "target");
+  run_fine(src, tgt, T_guess, s, result);
+  result.stages.total_s = total.seconds();
+  return result;
+}
+
+RegistrationResult align_coarse_fine(const Cloud& source, const Cloud& target,
+                                     const Eigen::Isometry3d& T_guess, const CoarseFineSettings& s,
+                                     Descriptor descriptor, Keypoints keypoints) {
+  Stopwatch total;
+  Stopwatch watch;
+  RegistrationResult result;
+  const auto src = stages::to_pcl(source, kMinPoints, "source");
+  const auto tgt = stages::to_pcl(target, kMinPoints, "target");
+  const auto src_down = stages::voxel_downsample(src, s.voxel_m);
+  const auto tgt_down = stages::voxel_downsample(tgt, s.voxel_m);
+  result.stages.downsample_s = watch.lap();
+
+  const auto src_normals =
+      stages::estimate_normals(src_down, s.normal_radius_m, source.sensor_origin, s.threads);
+  const auto tgt_normals =
+      stages::estimate_normals(tgt_down, s.normal_radius_m, target.sensor_origin, s.threads);
+  result.stages.normals_s = watch.lap();
+
+  stages::PointCloud::Ptr src_keys = src_down;
+  stages::PointCloud::Ptr tgt_keys = tgt_down;
+  if (keypoints == Keypoints::kIss) {
+    src_keys = select(src_down, iss_keypoints(src_down, s.iss));
+    tgt_keys = select(tgt_down, iss_keypoints(tgt_down, s.iss));
+  }
+  result.n_keypoints_source = static_cast<int>(src_keys->size());
+  result.n_keypoints_target = static_cast<int>(tgt_keys->size());
+  result.stages.keypoints_s = watch.lap();
+  if (src_keys->size() < static_cast<std::size_t>(s.sac.samples) ||
+      tgt_keys->size() < static_cast<std::size_t>(s.sac.samples)) {
+    result.status = "too few keypoints (" + std::to_string(src_keys->size()) + " source, " +
+                    std::to_string(tgt_keys->size()) + " target)";
+    result.stages.total_s = total.seconds();
+    return result;
+  }
+
+  stages::StageResult coarse;
+  const Eigen::Matrix4f guess = T_guess.matrix().cast<float>();
+  if (descriptor == Descriptor::kFpfh) {
+    const auto src_f = stages::fpfh(src_keys, src_down, src_normals, s.feature_radius_m, s.threads);
+    const auto tgt_f = stages::fpfh(tgt_keys, tgt_down, tgt_normals, s.feature_radius_m, s.threads);
+    result.stages.features_s = watch.lap();
+    coarse = stages::sac_ia<stages::FpfhCloud>(src_keys, src_f, tgt_keys, tgt_f, guess, s.sac);
+  } else {
+    const auto src_f = stages::shape_context(src_keys, src_down, src_normals, s.feature_radius_m,
+                                             s.sc_min_radius_m, s.sc_density_radius_m);
+    const auto tgt_f = stages::shape_context(tgt_keys, tgt_down, tgt_normals, s.feature_radius_m,
+                                             s.sc_min_radius_m, s.sc_density_radius_m);
+    result.stages.features_s = watch.lap();
+    coarse =
+        stages::sac_ia<stages::ShapeContextCloud>(src_keys, src_f, tgt_keys, tgt_f, guess, s.sac);
+  }
+  result.stages.coarse_s = watch.lap();
+  if (!coarse.converged) {
+    result.status = "SAC-IA found no hypothesis";
+    result.T_target_source = to_isometry(coarse.T_target_source);
+    result.stages.total_s = total.seconds();
+    return result;
+  }
+  run_fine(src, tgt, to_isometry(coarse.T_target_source), s, result);
+  result.stages.total_s = total.seconds();
+  return result;
+}
+
+}  // namespace bathbench

@@ -1,0 +1,38 @@
+#include "algorithms/registration/registry.hpp"
+
+#include <stdexcept>
+
+namespace bathbench {
+
+// One factory per backend file.
+std::unique_ptr<Backend> make_paper_backend();
+std::unique_ptr<Backend> make_3dcs_icp_backend();
+std::unique_ptr<Backend> make_standard_cf_backend();
+std::unique_ptr<Backend> make_icp_backend();
+
+const std::vector<BackendEntry>& register_all() {
+  static const std::vector<BackendEntry> entries = {
+      {"paper", make_paper_backend},
+      {"3dcs_icp", make_3dcs_icp_backend},
+      {"standard_cf", make_standard_cf_backend},
+      {"icp", make_icp_backend},
+  };
+  return entries;
+}
+
+std::unique_ptr<Backend> make_backend(const std::string& name) {
+  for (const auto& entry : register_all()) {
+    if (entry.name == name) return entry.make();
+  }
+  std::string known;
+  for (const auto& entry : register_all()) known += (known.empty() ? "" : ", ") + entry.name;
+  throw std::invalid_argument("unknown backend '" + name + "' (known: " + known + ")");
+}
+
+std::vector<std::string> backend_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : register_all()) names.push_back(entry.name);
+  return names;
+}
+
+}  // namespace bathbench

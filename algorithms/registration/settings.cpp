@@ -1,0 +1,102 @@
+#include "algorithms/registration/settings.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace bathbench {
+namespace {
+
+std::string format_double(double value) {
+  std::ostringstream out;
+  out.precision(std::numeric_limits<double>::max_digits10);
+  out << value;
+  // Shortest form that reads back the same value.
+  for (int digits = 1; digits <= std::numeric_limits<double>::max_digits10; ++digits) {
+    std::ostringstream shorter;
+    shorter.precision(digits);
+    shorter << value;
+    if (std::strtod(shorter.str().c_str(), nullptr) == value) return shorter.str();
+  }
+  return out.str();
+}
+
+[[noreturn]] void bad_value(const std::string& name, const std::string& value,
+                            const std::string& expected) {
+  throw std::invalid_argument("setting '" + name + "': '" + value + "' is not " + expected);
+}
+
+}  // namespace
+
+void SettingsTable::add(const std::string& name, double* field, const std::string& unit,
+                        const std::string& doc) {
+  settings_.push_back({name, "double", unit, doc, format_double(*field),
+                       [field] { return format_double(*field); },
+                       [name, field](const std::string& value) {
+                         char* end = nullptr;
+                         const double parsed = std::strtod(value.c_str(), &end);
+                         if (value.empty() || *end != '\0' || !std::isfinite(parsed)) {
+                           bad_value(name, value, "a finite number");
+                         }
+                         *field = parsed;
+                       }});
+}
+
+void SettingsTable::add(const std::string& name, int* field, const std::string& unit,
+                        const std::string& doc) {
+  settings_.push_back(
+      {name, "int", unit, doc, std::to_string(*field), [field] { return std::to_string(*field); },
+       [name, field](const std::string& value) {
+         char* end = nullptr;
+         const long parsed = std::strtol(value.c_str(), &end, 10);
+         if (value.empty() || *end != '\0' || parsed < std::numeric_limits<int>::min() ||
+             parsed > std::numeric_limits<int>::max()) {
+           bad_value(name, value, "an integer");
+         }
+         *field = static_cast<int>(parsed);
+       }});
+}
+
+void SettingsTable::add(const std::string& name, bool* field, const std::string& doc) {
+  settings_.push_back({name, "bool", "", doc, *field ? "true" : "false",
+                       [field] { return std::string(*field ? "true" : "false"); },
+                       [name, field](const std::string& value) {
+                         if (value == "true" || value == "1") {
+                           *field = true;
+                         } else if (value == "false" || value == "0") {
+                           *field = false;
+                         } else {
+                           bad_value(name, value, "true or false");
+                         }
+                       }});
+}
+
+void SettingsTable::add(const std::string& name, std::string* field, const std::string& doc) {
+  settings_.push_back({name, "string", "", doc, *field, [field] { return *field; },
+                       [field](const std::string& value) { *field = value; }});
+}
+
+const Setting& SettingsTable::find(const std::string& name) const {
+  for (const auto& setting : settings_) {
+    if (setting.name == name) return setting;
+  }
+  std::string known;
+  for (const auto& setting : settings_) known += (known.empty() ? "" : ", ") + setting.name;
+  throw std::invalid_argument("unknown setting '" + name + "' (known: " + known + ")");
+}
+
+void SettingsTable::set(const std::string& name, const std::string& value) {
+  find(name).set(value);
+}
+
+void SettingsTable::set_assignment(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw std::invalid_argument("setting '" + assignment + "' is not of the form key=value");
+  }
+  set(assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+}  // namespace bathbench

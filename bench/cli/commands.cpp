@@ -1,0 +1,27 @@
+// The dispatch table of subcommands: one line each.
+#include "bench/cli/command.hpp"
+
+namespace bathbench::cli {
+
+int cmd_list(const Args& args);
+int cmd_align(const Args& args);
+int cmd_run(const Args& args);
+int cmd_merge(const Args& args);
+int cmd_generate(const Args& args);
+int cmd_inspect(const Args& args);
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"list", "backends with their settings; scenarios and suites found", cmd_list},
+      {"align", "one registration of two point cloud files", cmd_align},
+      {"run", "the benchmark: a suite's runs, results.json and the tables", cmd_run},
+      {"merge", "join the results.json of shards and rewrite the tables", cmd_merge},
+      {"generate", "write a synthetic posture sequence (scenario + --set) to a folder",
+       cmd_generate},
+      {"inspect", "summary of a sequence folder: frames, points, labels, ground truth",
+       cmd_inspect},
+  };
+  return table;
+}
+
+}  // namespace bathbench::cli

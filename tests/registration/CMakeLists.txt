@@ -1,0 +1,2 @@
+bathbench_test(test_registration_backends SOURCES test_backends.cpp
+               LIBS bathbench_registration bathbench_patch)

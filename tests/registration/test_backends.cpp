@@ -1,0 +1,156 @@
+// The registration backends on a back-like patch with a known rigid motion (issue 2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "algorithms/registration/registry.hpp"
+#include "datasets/patch/back_patch.hpp"
+
+namespace bathbench {
+namespace {
+
+struct Motion {
+  double rotation_deg;
+  double translation_m;
+};
+
+// A rotation of `deg` about a fixed tilted axis through the patch's centre, then a translation.
+Eigen::Isometry3d known_motion(const Motion& m) {
+  const BackPatchSettings settings;
+  const Eigen::Vector3d centre = back_patch_centre(settings);
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.3, 1.0, 0.2).normalized();
+  const Eigen::Vector3d shift = Eigen::Vector3d(1.0, -0.5, 0.3).normalized() * m.translation_m;
+  return Eigen::Translation3d(centre + shift) *
+         Eigen::AngleAxisd(m.rotation_deg * M_PI / 180.0, axis) * Eigen::Translation3d(-centre);
+}
+
+Cloud patch_cloud(std::uint64_t seed, const Eigen::Isometry3d& T) {
+  Cloud cloud;
+  cloud.points = sample_back_patch(BackPatchSettings{}, seed, T);
+  cloud.sensor_origin = Eigen::Vector3f::Zero();
+  return cloud;
+}
+
+struct Error {
+  double rotation_deg;
+  double centre_mm;  ///< where the cloud's centre lands, estimate vs truth
+};
+
+Error error_of(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
+  const Eigen::Isometry3d delta = truth.inverse() * estimate;
+  const double angle = Eigen::AngleAxisd(delta.linear()).angle() * 180.0 / M_PI;
+  const Eigen::Vector3d centre = back_patch_centre(BackPatchSettings{});
+  return {angle, (estimate * centre - truth * centre).norm() * 1e3};
+}
+
+class CoarseFine : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CoarseFine, RecoversEightDegreesThirtyMillimetresFromIdentity) {
+  const Eigen::Isometry3d truth = known_motion({8.0, 0.030});
+  const Cloud source = patch_cloud(11, Eigen::Isometry3d::Identity());
+  const Cloud target = patch_cloud(22, truth);  // sampled independently
+  auto backend = make_backend(GetParam());
+  const auto result = backend->align(source, target, Eigen::Isometry3d::Identity());
+  ASSERT_TRUE(result.converged) << result.status;
+  const Error e = error_of(result.T_target_source, truth);
+  RecordProperty("rotation_error_deg", std::to_string(e.rotation_deg));
+  RecordProperty("centre_error_mm", std::to_string(e.centre_mm));
+  std::printf("[ %s ] rotation error %.3f deg, centre error %.2f mm, %.2f s\n", GetParam().c_str(),
+              e.rotation_deg, e.centre_mm, result.stages.total_s);
+  EXPECT_LT(e.rotation_deg, 1.0);
+  EXPECT_LT(e.centre_mm, 3.0);
+  EXPECT_EQ(result.status, "ok");
+
+  // Forward and inverse agree: target onto source gives the inverse motion.
+  auto backend2 = make_backend(GetParam());
+  const auto inverse = backend2->align(target, source, Eigen::Isometry3d::Identity());
+  ASSERT_TRUE(inverse.converged) << inverse.status;
+  const Error round_trip =
+      error_of(inverse.T_target_source * result.T_target_source, Eigen::Isometry3d::Identity());
+  EXPECT_LT(round_trip.rotation_deg, 1.0);
+  EXPECT_LT(round_trip.centre_mm, 3.0);
+}
+
+TEST_P(CoarseFine, SameInputSameBytes) {
+  const Eigen::Isometry3d truth = known_motion({8.0, 0.030});
+  const Cloud source = patch_cloud(5, Eigen::Isometry3d::Identity());
+  const Cloud target = patch_cloud(6, truth);
+  auto a = make_backend(GetParam())->align(source, target, Eigen::Isometry3d::Identity());
+  auto b = make_backend(GetParam())->align(source, target, Eigen::Isometry3d::Identity());
+  EXPECT_EQ(0, std::memcmp(a.T_target_source.matrix().data(), b.T_target_source.matrix().data(),
+                           sizeof(double) * 16));
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, CoarseFine,
+                         ::testing::Values("paper", "3dcs_icp", "standard_cf"));
+
+TEST(Icp, RecoversFromAGuessTwoDegreesFiveMillimetresOff) {
+  const Eigen::Isometry3d truth = known_motion({8.0, 0.030});
+  const Cloud source = patch_cloud(31, Eigen::Isometry3d::Identity());
+  const Cloud target = patch_cloud(32, truth);
+  const Eigen::Vector3d centre = back_patch_centre(BackPatchSettings{});
+  // Perturb the truth by 2° about another axis through the centre and 5 mm.
+  const Eigen::Isometry3d off = Eigen::Translation3d(centre + Eigen::Vector3d(0.005, 0.0, 0.0)) *
+                                Eigen::AngleAxisd(2.0 * M_PI / 180.0, Eigen::Vector3d(1, 0, 0)) *
+                                Eigen::Translation3d(-centre);
+  const Eigen::Isometry3d guess = truth * off;
+  ASSERT_GT(error_of(guess, truth).rotation_deg, 1.9);
+  auto backend = make_backend("icp");
+  const auto result = backend->align(source, target, guess);
+  ASSERT_TRUE(result.converged) << result.status;
+  const Error e = error_of(result.T_target_source, truth);
+  std::printf("[ icp ] rotation error %.3f deg, centre error %.2f mm\n", e.rotation_deg,
+              e.centre_mm);
+  EXPECT_LT(e.rotation_deg, 1.0);
+  EXPECT_LT(e.centre_mm, 3.0);
+}
+
+TEST(BadInput, EmptyOrTooSmallCloudsThrowClearly) {
+  Cloud empty;
+  const Cloud patch = patch_cloud(1, Eigen::Isometry3d::Identity());
+  for (const auto& name : backend_names()) {
+    auto backend = make_backend(name);
+    EXPECT_THROW(backend->align(empty, patch, Eigen::Isometry3d::Identity()), std::invalid_argument)
+        << name;
+    Cloud nan_cloud;
+    nan_cloud.points.assign(1000, Eigen::Vector3f::Constant(std::nanf("")));
+    EXPECT_THROW(backend->align(patch, nan_cloud, Eigen::Isometry3d::Identity()),
+                 std::invalid_argument)
+        << name;
+    Cloud tiny;
+    tiny.points.assign(patch.points.begin(), patch.points.begin() + 10);
+    try {
+      backend->align(tiny, patch, Eigen::Isometry3d::Identity());
+      FAIL() << name << " accepted a 10-point cloud";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("source"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Registry, ListsThePapersBackendsAndRejectsUnknownNames) {
+  const auto names = backend_names();
+  for (const char* expected : {"paper", "3dcs_icp", "standard_cf", "icp"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+  EXPECT_THROW(make_backend("nope"), std::invalid_argument);
+}
+
+TEST(Settings, OverridesByNameAndRejectsUnknownKeysAndBadValues) {
+  auto backend = make_backend("paper");
+  backend->settings().set_assignment("voxel_m=0.012");
+  EXPECT_EQ(backend->settings().find("voxel_m").get(), "0.012");
+  EXPECT_EQ(backend->settings().find("voxel_m").default_value, "0.01");
+  EXPECT_THROW(backend->settings().set_assignment("no_such_key=1"), std::invalid_argument);
+  EXPECT_THROW(backend->settings().set_assignment("voxel_m=abc"), std::invalid_argument);
+  EXPECT_THROW(backend->settings().set_assignment("voxel_m=nan"), std::invalid_argument);
+  EXPECT_THROW(backend->settings().set_assignment("sac_max_iterations=1.5"), std::invalid_argument);
+  EXPECT_THROW(backend->settings().set_assignment("voxel_m"), std::invalid_argument);
+  for (const auto& s : backend->settings().all()) {
+    EXPECT_FALSE(s.doc.empty()) << s.name;
+  }
+}
+
+}  // namespace
+}  // namespace bathbench
