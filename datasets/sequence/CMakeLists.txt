@@ -18,7 +18,7 @@ foreach(lib bathbench_body bathbench_io)
   endif()
 endforeach()
 
-if(BATHBENCH_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_generate.cpp)
+if(BATHBENCH_BUILD_BENCHMARKS AND TARGET bathbench_body AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_generate.cpp)
   find_package(benchmark REQUIRED)
   add_executable(bench_generate bench_generate.cpp)
   target_link_libraries(bench_generate PRIVATE bathbench_sequence benchmark::benchmark bathbench_warnings)

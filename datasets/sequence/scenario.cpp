@@ -84,7 +84,7 @@ json defaults() {
 }
 
 const char* type_name(const json& j) {
-  if (j.is_null()) return "number";  // the only thing a null default accepts
+  if (j.is_null()) return "a number";  // a null default (motion.end.*) takes a number
   if (j.is_boolean()) return "a boolean";
   if (j.is_number()) return "a number";
   if (j.is_string()) return "a string";
@@ -93,7 +93,8 @@ const char* type_name(const json& j) {
 }
 
 bool same_kind(const json& base, const json& value) {
-  if (base.is_null() || base.is_number()) return value.is_number();
+  if (base.is_null()) return value.is_null() || value.is_number();
+  if (base.is_number()) return value.is_number();
   if (base.is_boolean()) return value.is_boolean();
   if (base.is_string()) return value.is_string();
   if (base.is_array()) return value.is_array();

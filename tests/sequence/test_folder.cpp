@@ -1,0 +1,148 @@
+// The bathbench.sequence/1 folder: round trip, byte-identical output, failures leave nothing.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "datasets/io/atomic_file.hpp"
+#include "datasets/sequence/sequence_folder.hpp"
+#include "sequence_test_support.hpp"
+
+namespace bathbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string rigid_path() {
+  return test::source_path("tests/sequence/data/rigid.json");
+}
+
+TEST(SequenceFolder, RoundTripKeepsInfoFramesMeshesAndBackground) {
+  const auto seq = test::ellipsoid_sequence(rigid_path(), {"frames=3"});
+  const fs::path dir = test::scratch_dir("roundtrip") / "seq";
+  write_sequence(*seq, dir.string());
+  for (const char* f : {"sequence.json", "frames/000000.pcd", "frames/000002.pcd",
+                        "meshes/000001.ply", "background.pcd"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  const auto back = open_sequence_folder(dir.string());
+  const SequenceInfo& a = seq->info();
+  const SequenceInfo& b = back->info();
+  EXPECT_EQ(b.name, a.name);
+  EXPECT_EQ(b.posture, a.posture);
+  EXPECT_EQ(b.frame_count, 3);
+  EXPECT_DOUBLE_EQ(b.fps, a.fps);
+  EXPECT_EQ(b.frame_times_s, a.frame_times_s);
+  EXPECT_EQ(b.camera.width, a.camera.width);
+  EXPECT_DOUBLE_EQ(b.camera.fx, a.camera.fx);
+  EXPECT_DOUBLE_EQ(b.camera.cy, a.camera.cy);
+  EXPECT_EQ(b.camera.model, "d455");
+  EXPECT_TRUE(b.T_chair_camera.isApprox(a.T_chair_camera, 1e-15));
+  EXPECT_TRUE(b.has_meshes);
+  EXPECT_TRUE(b.has_background);
+  EXPECT_EQ(b.generator.at("seed"), "11");
+  EXPECT_EQ(b.generator.at("subject"), "s1");
+  EXPECT_EQ(nlohmann::json::parse(b.generator.at("set")).at("frames"), "3");
+  EXPECT_EQ(nlohmann::json::parse(b.generator.at("motion")).at("rigid").at("angle_deg"), 8.0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(test::same_cloud(back->frame(i), seq->frame(i))) << i;
+    const Mesh m = back->mesh(i), n = seq->mesh(i);
+    EXPECT_TRUE(test::same_bytes(m.triangles, n.triangles));
+    EXPECT_TRUE(test::same_bytes(m.vertices, n.vertices));
+  }
+  EXPECT_TRUE(test::same_cloud(*back->background(), *seq->background()));
+  // Writing the folder read back gives the same manifest.
+  const fs::path again = test::scratch_dir("roundtrip2") / "seq";
+  write_sequence(*back, again.string());
+  EXPECT_EQ(test::file_bytes(again / "sequence.json"), test::file_bytes(dir / "sequence.json"));
+}
+
+TEST(SequenceFolder, SameScenarioAndSeedGiveByteIdenticalFiles) {
+  const fs::path root = test::scratch_dir("determinism");
+  write_sequence(*test::ellipsoid_sequence(rigid_path(), {"frames=3"}), (root / "a").string());
+  write_sequence(*test::ellipsoid_sequence(rigid_path(), {"frames=3"}), (root / "b").string());
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(root / "a")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), root / "a");
+    EXPECT_EQ(test::file_bytes(e.path()), test::file_bytes(root / "b" / rel)) << rel;
+    ++files;
+  }
+  EXPECT_EQ(files, 1 + 3 + 3 + 1);
+}
+
+// A source whose third frame fails.
+class FailingSource final : public SequenceSource {
+ public:
+  explicit FailingSource(const SequenceSource& inner) : inner_(inner) {}
+  const SequenceInfo& info() const override { return inner_.info(); }
+  PointTable frame(int i) const override {
+    if (i == 2) throw std::runtime_error("frame 2 broke");
+    return inner_.frame(i);
+  }
+  Mesh mesh(int i) const override { return inner_.mesh(i); }
+  std::optional<PointTable> background() const override { return inner_.background(); }
+
+ private:
+  const SequenceSource& inner_;
+};
+
+TEST(SequenceFolder, FailedWriteLeavesNothingAndKeepsTheOldFolder) {
+  const auto seq = test::ellipsoid_sequence(rigid_path(), {"frames=3"});
+  const fs::path root = test::scratch_dir("failing");
+  EXPECT_THROW(write_sequence(FailingSource(*seq), (root / "seq").string()), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(root));
+  // An existing sequence survives a failed rewrite.
+  write_sequence(*seq, (root / "seq").string());
+  const std::string manifest = test::file_bytes(root / "seq" / "sequence.json");
+  EXPECT_THROW(write_sequence(FailingSource(*seq), (root / "seq").string()), std::runtime_error);
+  EXPECT_EQ(test::file_bytes(root / "seq" / "sequence.json"), manifest);
+  EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator()), 1);
+  // A folder that is not a sequence is never replaced.
+  fs::create_directories(root / "other");
+  write_file_atomically((root / "other" / "notes.txt").string(), "mine");
+  EXPECT_THROW(write_sequence(*seq, (root / "other").string()), std::runtime_error);
+  EXPECT_TRUE(fs::exists(root / "other" / "notes.txt"));
+}
+
+std::string open_error(const fs::path& dir) {
+  try {
+    open_sequence_folder(dir.string());
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SequenceFolder, BadManifestsNameTheFileAndTheField) {
+  const auto seq = test::ellipsoid_sequence(rigid_path(), {"frames=2"});
+  const fs::path dir = test::scratch_dir("badmanifest") / "seq";
+  write_sequence(*seq, dir.string());
+  const std::string manifest_path = (dir / "sequence.json").string();
+  const nlohmann::json good = nlohmann::json::parse(test::file_bytes(manifest_path));
+  struct Case {
+    std::function<void(nlohmann::json&)> edit;
+    std::string field;
+  };
+  const Case cases[] = {
+      {[](nlohmann::json& j) { j["format"] = "other/2"; }, "format"},
+      {[](nlohmann::json& j) { j.erase("camera"); }, "camera: missing"},
+      {[](nlohmann::json& j) { j["camera"]["fx"] = "x"; }, "camera.fx"},
+      {[](nlohmann::json& j) { j["T_chair_camera"][0] = 2.0; }, "T_chair_camera"},
+      {[](nlohmann::json& j) { j["T_chair_camera"].erase(0); }, "T_chair_camera"},
+      {[](nlohmann::json& j) { j["frames"][1]["index"] = 5; }, "frames[1].index"},
+      {[](nlohmann::json& j) { j["frames"][0]["cloud"] = "frames/none.pcd"; }, "frames[0].cloud"},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json j = good;
+    c.edit(j);
+    write_file_atomically(manifest_path, j.dump());
+    const std::string msg = open_error(dir);
+    EXPECT_NE(msg.find(manifest_path + ": " + c.field), std::string::npos) << msg;
+  }
+  write_file_atomically(manifest_path, "{ nope");
+  EXPECT_NE(open_error(dir).find(manifest_path), std::string::npos);
+  EXPECT_NE(open_error(dir / "missing").find("sequence.json"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bathbench
