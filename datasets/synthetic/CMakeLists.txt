@@ -3,6 +3,7 @@ add_library(bathbench_body
   anthropometry.cpp
   body.cpp
   makehuman_body.cpp
+  makehuman_model.cpp
   procedural_body.cpp
   procedural_layout.cpp
   shape_tools.cpp

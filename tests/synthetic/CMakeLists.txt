@@ -1,1 +1,2 @@
 bathbench_test(test_synthetic_body SOURCES test_body.cpp LIBS bathbench_body)
+bathbench_test(test_synthetic_makehuman SOURCES test_makehuman.cpp LIBS bathbench_body)

@@ -202,6 +202,9 @@ TEST_F(ProceduralBody, BackLabelSizeAndResolution) {
   // 24.5 cm wide): 26-36 cm wide in X.
   const test::Extent e1 = extent(s1_->rest().mesh, vertices_with_label(s1_->rest(), kLabelBack));
   const test::Extent e2 = extent(s2_->rest().mesh, vertices_with_label(s2_->rest(), kLabelBack));
+  for (const auto& [name, e] : {std::pair{"s1", e1}, std::pair{"s2", e2}})
+    std::cout << "[ measure  ] procedural " << name << ": back label " << e.size().x() * 100
+              << " x " << e.size().y() * 100 << " cm (X x Y)\n";
   EXPECT_GT(e1.size().y(), 0.45);
   EXPECT_LT(e1.size().y(), 0.56);
   EXPECT_GT(e1.size().x(), 0.26);
