@@ -17,6 +17,7 @@ struct SliceTorso {
   bool found = false;
   double x_min = 0.0, x_max = 0.0;
   int i_min = -1, i_max = -1;  // point indices at the extremes
+  double x_median = 0.0;
   double width() const { return found ? x_max - x_min : 0.0; }
 };
 
@@ -64,7 +65,8 @@ std::vector<int> components_xz(const std::vector<Eigen::Vector3f>& pts,
 
 // The torso in one slice: the biggest component spanning x_ref, else the one nearest to it.
 SliceTorso torso_in_slice(const std::vector<Eigen::Vector3f>& pts, const std::vector<int>& members,
-                          double cell, double x_ref, std::vector<uint8_t>& torso) {
+                          double cell, double bin, double rise, double drop, double reach,
+                          double x_ref, std::vector<uint8_t>& torso, std::vector<float>& facing) {
   SliceTorso out;
   if (members.empty()) return out;
   int n_comp = 0;
@@ -78,26 +80,65 @@ SliceTorso torso_in_slice(const std::vector<Eigen::Vector3f>& pts, const std::ve
     lo[comp[m]] = std::min(lo[comp[m]], x);
     hi[comp[m]] = std::max(hi[comp[m]], x);
   }
+  // The largest component centred near x_ref (an arm, even one swung across, is smaller).
+  std::vector<double> sum_x(n_comp, 0.0);
+  for (std::size_t m = 0; m < members.size(); ++m) sum_x[comp[m]] += pts[members[m]].x();
   int best = -1;
   for (int c = 0; c < n_comp; ++c)
-    if (lo[c] <= x_ref && x_ref <= hi[c] && (best < 0 || count[c] > count[best])) best = c;
-  if (best < 0) {
-    double best_d = std::numeric_limits<double>::infinity();
-    for (int c = 0; c < n_comp; ++c) {
-      const double d = std::min(std::abs(lo[c] - x_ref), std::abs(hi[c] - x_ref));
-      if (d < best_d) best_d = d, best = c;
+    if (std::abs(sum_x[c] / count[c] - x_ref) <= reach && (best < 0 || count[c] > count[best]))
+      best = c;
+  if (best < 0) return out;
+  // The component's depth profile (upper envelope of z in x bins); walking out from x_ref, the
+  // torso ends at a valley on its flank (flank_drop below the highest point passed so far) after
+  // which the profile rises again by valley_rise: an arm beside it (or swung behind it).
+  const double x0 = lo[best];
+  const int n_bins = static_cast<int>((hi[best] - x0) / bin) + 1;
+  std::vector<double> env(n_bins, -std::numeric_limits<double>::infinity());
+  for (std::size_t m = 0; m < members.size(); ++m)
+    if (comp[m] == best) {
+      const int b = std::min(n_bins - 1, static_cast<int>((pts[members[m]].x() - x0) / bin));
+      env[b] = std::max(env[b], static_cast<double>(pts[members[m]].z()));
     }
-  }
+  const int b_ref = std::clamp(static_cast<int>((x_ref - x0) / bin), 0, n_bins - 1);
+  auto walk = [&](int dir) {
+    int b_min = b_ref;
+    double z_min = std::numeric_limits<double>::infinity();
+    double z_peak = -std::numeric_limits<double>::infinity();  // highest so far on this walk
+    for (int b = b_ref; b >= 0 && b < n_bins; b += dir) {
+      if (!std::isfinite(env[b])) continue;
+      if (env[b] > z_peak && !(z_min < z_peak - drop)) z_peak = env[b], z_min = env[b], b_min = b;
+      if (env[b] < z_min) z_min = env[b], b_min = b;
+      if (env[b] > z_min + rise && z_min < z_peak - drop) return b_min;
+    }
+    return dir > 0 ? n_bins - 1 : 0;
+  };
+  const double cut_lo = x0 + walk(-1) * bin, cut_hi = x0 + (walk(+1) + 1) * bin;
   out.found = true;
-  out.x_min = lo[best];
-  out.x_max = hi[best];
+  out.x_min = std::numeric_limits<double>::infinity();
+  out.x_max = -std::numeric_limits<double>::infinity();
   for (std::size_t m = 0; m < members.size(); ++m) {
     if (comp[m] != best) continue;
     const int i = members[m];
-    torso[i] = 1;
-    if (pts[i].x() == out.x_min && out.i_min < 0) out.i_min = i;
-    if (pts[i].x() == out.x_max && out.i_max < 0) out.i_max = i;
+    if (pts[i].x() < cut_lo || pts[i].x() >= cut_hi) continue;
+    if (pts[i].x() < out.x_min) out.x_min = pts[i].x(), out.i_min = i;
+    if (pts[i].x() > out.x_max) out.x_max = pts[i].x(), out.i_max = i;
   }
+  std::vector<double> xs;
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    if (comp[m] != best) continue;
+    const int i = members[m];
+    if (pts[i].x() < cut_lo || pts[i].x() >= cut_hi) continue;
+    torso[i] = 1;
+    xs.push_back(pts[i].x());
+    // n_z of the profile z(x) at the point: 1 / sqrt(1 + (dz/dx)^2).
+    const int b = std::min(n_bins - 1, static_cast<int>((pts[i].x() - x0) / bin));
+    const int b0 = b > 0 && std::isfinite(env[b - 1]) ? b - 1 : b;
+    const int b1 = b + 1 < n_bins && std::isfinite(env[b + 1]) ? b + 1 : b;
+    const double slope = b1 > b0 ? (env[b1] - env[b0]) / ((b1 - b0) * bin) : 0.0;
+    facing[i] = static_cast<float>(1.0 / std::sqrt(1.0 + slope * slope));
+  }
+  std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+  out.x_median = xs[xs.size() / 2];
   return out;
 }
 
@@ -126,9 +167,16 @@ BackSegmentation segment_back(const std::vector<Eigen::Vector3f>& pts,
   BackLandmarks& L = out.landmarks;
 
   // Hip baseline y_hip: a robust minimum of the body's height.
-  std::vector<float> ys(n);
-  for (std::size_t i = 0; i < n; ++i) ys[i] = pts[i].y();
-  const std::size_t q = std::min(n - 1, static_cast<std::size_t>(s.hip_percentile * n));
+  std::vector<float> ys;
+  ys.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (pts[i].y() >= s.seat_level_m) ys.push_back(pts[i].y());
+  if (ys.size() < 200) {
+    out.status = "too few body points above the seat";
+    return out;
+  }
+  const std::size_t q =
+      std::min(ys.size() - 1, static_cast<std::size_t>(s.hip_percentile * ys.size()));
   std::nth_element(ys.begin(), ys.begin() + q, ys.end());
   L.y_hip = ys[q] + s.hip_offset_m;
 
@@ -147,6 +195,9 @@ BackSegmentation segment_back(const std::vector<Eigen::Vector3f>& pts,
     slices[std::min(n_slices - 1, static_cast<int>(dy / s.slice_m))].push_back(static_cast<int>(i));
   }
   auto slice_y = [&](int k) { return L.y_hip + (k + 0.5) * s.slice_m; };
+  auto slice_of = [&](double y) {
+    return std::clamp(static_cast<int>((y - L.y_hip) / s.slice_m), 0, n_slices - 1);
+  };
 
   // The body's centre from the hip band: the median x there.
   std::vector<float> xs;
@@ -160,10 +211,12 @@ BackSegmentation segment_back(const std::vector<Eigen::Vector3f>& pts,
   double x_ref = xs[xs.size() / 2];
 
   // Torso per slice, bottom-up, following the torso's centre.
+  std::vector<float> facing(n, 0.0f);
   std::vector<SliceTorso> torso(n_slices);
   for (int k = 0; k < n_slices; ++k) {
-    torso[k] = torso_in_slice(pts, slices[k], s.gap_m, x_ref, out.torso);
-    if (torso[k].found) x_ref = 0.8 * x_ref + 0.2 * 0.5 * (torso[k].x_min + torso[k].x_max);
+    torso[k] = torso_in_slice(pts, slices[k], s.gap_m, s.profile_bin_m, s.valley_rise_m,
+                              s.flank_drop_m, s.centre_reach_m, x_ref, out.torso, facing);
+    if (torso[k].found) x_ref = 0.7 * x_ref + 0.3 * torso[k].x_median;
   }
   std::vector<double> width(n_slices);
   for (int k = 0; k < n_slices; ++k) {
@@ -233,10 +286,12 @@ BackSegmentation segment_back(const std::vector<Eigen::Vector3f>& pts,
   for (std::size_t i = 0; i < n; ++i) {
     if (!out.torso[i]) continue;
     const double x = pts[i].x(), y = pts[i].y();
-    if (y < L.y_hip || y > L.y_shoulder) {
-      if (y > L.y_shoulder) out.torso[i] = y < L.y_neck ? out.torso[i] : 0;  // head is not torso
-      continue;
-    }
+    if (y > L.y_shoulder) out.torso[i] = y < L.y_neck ? out.torso[i] : 0;  // head is not torso
+    if (y < L.y_hip + s.back_start_above_hip_m || y > L.y_shoulder) continue;
+    if (facing[i] < s.min_facing) continue;
+    // Posterior axillary lines: a share of the slice's torso half-width about its centre.
+    const SliceTorso& st = torso[slice_of(y)];
+    if (std::abs(x - 0.5 * (st.x_min + st.x_max)) > 0.5 * s.lateral_share * st.width()) continue;
     const double xl = side_x(L.hip_left, L.shoulder_left, y) + s.hull_inset_m;
     const double xr = side_x(L.hip_right, L.shoulder_right, y) - s.hull_inset_m;
     if (x < xl || x > xr) continue;

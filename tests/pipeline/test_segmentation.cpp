@@ -27,6 +27,15 @@ double half_width(double y) {
 
 enum Part { kTorso, kHead, kArm };
 
+// The paper's region alone: the hull between y_hip and the shoulder line.
+SegmentationSettings paper_region() {
+  SegmentationSettings s;
+  s.back_start_above_hip_m = 0.0;
+  s.lateral_share = 1.0;
+  s.min_facing = 0.0;
+  return s;
+}
+
 struct Body {
   std::vector<Eigen::Vector3f> points;
   std::vector<Part> part;
@@ -61,7 +70,7 @@ Body draw_body(bool swing_arm_behind) {
 
 TEST(BackSegmentation, FindsTheDrawnLandmarks) {
   const Body body = draw_body(false);
-  const BackSegmentation seg = segment_back(body.points, SegmentationSettings{});
+  const BackSegmentation seg = segment_back(body.points, paper_region());
   ASSERT_TRUE(seg.ok) << seg.status;
   const BackLandmarks& L = seg.landmarks;
   EXPECT_NEAR(L.y_hip, 0.0, 0.005);
@@ -83,7 +92,7 @@ TEST(BackSegmentation, FindsTheDrawnLandmarks) {
 TEST(BackSegmentation, ArmsAndHeadAreNotBack) {
   for (bool behind : {false, true}) {
     const Body body = draw_body(behind);
-    const BackSegmentation seg = segment_back(body.points, SegmentationSettings{});
+    const BackSegmentation seg = segment_back(body.points, paper_region());
     ASSERT_TRUE(seg.ok) << seg.status;
     int arm_in_back = 0, head_in_back = 0, torso = 0, torso_in_back = 0;
     for (std::size_t i = 0; i < body.points.size(); ++i) {
@@ -103,7 +112,7 @@ TEST(BackSegmentation, ArmsAndHeadAreNotBack) {
 
 TEST(BackSegmentation, RegionsSplitAtTheSpineAndWaistLines) {
   const Body body = draw_body(false);
-  const BackSegmentation seg = segment_back(body.points, SegmentationSettings{});
+  const BackSegmentation seg = segment_back(body.points, paper_region());
   ASSERT_TRUE(seg.ok);
   int count[4] = {0, 0, 0, 0};
   for (std::size_t i = 0; i < body.points.size(); ++i) {
@@ -122,6 +131,23 @@ TEST(BackSegmentation, RegionsSplitAtTheSpineAndWaistLines) {
   EXPECT_FALSE(region_contains(Region::kLower, 0));
   EXPECT_EQ(parse_region("lower-right"), Region::kLowerRight);
   EXPECT_THROW(parse_region("middle"), std::invalid_argument);
+}
+
+TEST(BackSegmentation, BathbenchTrimsButtocksAndFlanks) {
+  const Body body = draw_body(false);
+  const BackSegmentation seg = segment_back(body.points, SegmentationSettings{});
+  ASSERT_TRUE(seg.ok) << seg.status;
+  for (std::size_t i = 0; i < body.points.size(); ++i) {
+    if (!seg.back[i]) continue;
+    const double y = body.points[i].y();
+    EXPECT_GE(y, seg.landmarks.y_hip + 0.10);
+    // 0.85 of the torso's half-width in the point's 10 mm slice (its widest row): the
+    // outline's widest point within 10 mm below y bounds it; the 3 mm grid is not symmetric
+    // about kX0, which moves the slice centre by up to 1.5 mm (+2 mm).
+    double widest = 0.0;
+    for (double dy = 0.0; dy <= 0.01; dy += 0.001) widest = std::max(widest, half_width(y - dy));
+    EXPECT_LE(std::abs(body.points[i].x() - kX0), 0.85 * widest + 0.002);
+  }
 }
 
 TEST(BackSegmentation, TooFewPointsIsAStatusNotACrash) {
