@@ -17,3 +17,10 @@ target_link_libraries(bathbench_report
 
 add_executable(report_demo ${CMAKE_CURRENT_LIST_DIR}/demo_main.cpp)
 target_link_libraries(report_demo PRIVATE bathbench_report bathbench_warnings)
+
+# bench_render: the cost of one figure (it must not dominate a run).
+if(BATHBENCH_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_render ${CMAKE_CURRENT_LIST_DIR}/bench_render.cpp)
+  target_link_libraries(bench_render PRIVATE bathbench_report benchmark::benchmark bathbench_warnings)
+endif()

@@ -131,10 +131,11 @@ FigureInfo write_pair_figure(const std::string& png_path, const Points& source,
                              View view, const FigureLabel& label, const FigureStyle& style) {
   const float s = style.point_size_px;
   Scene scene;
-  // The depth test decides what is in front; on exact ties the earlier layer wins.
-  scene.layers.push_back(layer(source, kGreen, s));
-  scene.layers.push_back(layer(target, kRed, s));
+  // The depth test decides what is in front; on exact ties the earlier layer wins, so a perfect
+  // alignment shows blue where the target is.
   scene.layers.push_back(layer(transformed(source, T_target_source), kBlue, s));
+  scene.layers.push_back(layer(target, kRed, s));
+  scene.layers.push_back(layer(source, kGreen, s));
   FigureInfo info;
   info.kind = "pair";
   info.title = "Alignment: " + who(label);
@@ -200,13 +201,16 @@ FigureInfo write_path_figure(const std::string& png_path, const Points& back,
   Scene scene;
   scene.layers.push_back(layer(back, kGrey, style.point_size_px));
   // Paths on top of the skin they lie on, as lines with their points marked.
-  scene.lines.push_back({preset_path, kBlack, 2.0f, true});
+  // The preset path wider and under the dynamic one: where they coincide it shows as a black
+  // border around the red.
+  scene.lines.push_back({preset_path, kBlack, 5.0f, true});
   scene.lines.push_back({dynamic_path, kRed, 2.0f, true});
   FigureInfo info;
   info.kind = "path";
   info.title = "Bathing path: " + who(label);
   info.caption = with_note(
-      "Black: the preset path. Red: the dynamic path, moved with the tracked back. Grey: the back "
+      "Black (wide): the preset path. Red (narrow, on top): the dynamic path, moved with the "
+      "tracked back. Grey: the back "
       "the dynamic path belongs to. " +
           view_words(view),
       label);

@@ -10,12 +10,6 @@ target_link_libraries(bathbench_render
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::OSMESA PNG::PNG bathbench_io bathbench_warnings)
 
-if(BATHBENCH_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_render.cpp)
-  find_package(benchmark REQUIRED)
-  add_executable(bench_render bench_render.cpp)
-  target_link_libraries(bench_render PRIVATE bathbench_render benchmark::benchmark bathbench_warnings)
-endif()
-
 # The HTML report lives in reports/html/; include it from here while reports/CMakeLists.txt
 # lists only render (its CMakeLists returns early if it was added already).
 if(EXISTS ${PROJECT_SOURCE_DIR}/reports/html/CMakeLists.txt)

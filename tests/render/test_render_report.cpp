@@ -1,0 +1,278 @@
+// The figure functions and the HTML report: figures show what their captions say, the page holds
+// every image and table and refers to nothing on the network.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "datasets/io/atomic_file.hpp"
+#include "reports/html/demo.hpp"
+#include "reports/html/figures.hpp"
+#include "reports/html/markdown.hpp"
+#include "reports/html/report_html.hpp"
+#include "reports/html/svg_chart.hpp"
+#include "reports/render/image.hpp"
+
+namespace bathbench::report {
+namespace {
+
+namespace fs = std::filesystem;
+using render::Rgb;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("bathbench_test_render_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// A curved sheet in the camera frame, 1 m in front of the camera.
+Points sheet() {
+  Points p;
+  for (int i = 0; i < 60; ++i) {
+    for (int j = 0; j < 80; ++j) {
+      const float x = -0.2f + 0.4f * i / 59.0f, y = -0.25f + 0.5f * j / 79.0f;
+      p.emplace_back(x, y, 1.0f + 1.2f * x * x);
+    }
+  }
+  return p;
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  unsigned v = 0;
+  int bits = 0;
+  for (unsigned char ch : bytes) {
+    v = (v << 8) | ch;
+    bits += 8;
+    while (bits >= 6) {
+      bits -= 6;
+      out += abc[(v >> bits) & 63];
+    }
+  }
+  if (bits > 0) out += abc[(v << (6 - bits)) & 63];
+  while (out.size() % 4) out += '=';
+  return out;
+}
+
+struct Counts {
+  std::size_t green = 0, red = 0, blue = 0, white = 0, other = 0;
+};
+Counts count(const render::Image& img) {
+  Counts c;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const Rgb p = img.at(x, y);
+      if (p == Rgb{0, 170, 0}) {
+        ++c.green;
+      } else if (p == Rgb{220, 30, 30}) {
+        ++c.red;
+      } else if (p == Rgb{30, 60, 230}) {
+        ++c.blue;
+      } else if (p == Rgb{255, 255, 255}) {
+        ++c.white;
+      } else {
+        ++c.other;
+      }
+    }
+  }
+  return c;
+}
+
+TEST(PairFigure, PerfectAlignmentHidesTheTargetUnderTheBlue) {
+  const fs::path dir = fresh_dir("pair");
+  const Points source = sheet();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translate(Eigen::Vector3d(0.15, 0.0, 0.05));
+  const Eigen::Isometry3f Tf = T.cast<float>();
+  Points target;
+  for (const auto& p : source) target.push_back(Tf * p);  // exactly what the figure computes
+
+  const std::string good = (dir / "good.png").string(), bad = (dir / "bad.png").string();
+  const FigureInfo info = write_pair_figure(good, source, target, T, render::View::back);
+  write_pair_figure(bad, source, target, Eigen::Isometry3d::Identity(), render::View::back);
+  EXPECT_EQ(info.kind, "pair");
+  EXPECT_NE(info.caption.find("Green"), std::string::npos);
+  EXPECT_NE(info.caption.find("Red"), std::string::npos);
+  EXPECT_NE(info.caption.find("Blue"), std::string::npos);
+
+  const render::Image g = render::decode_png(read_file(good));
+  const Counts cg = count(g);
+  EXPECT_EQ(g.width, 400);  // the default for one view
+  EXPECT_EQ(g.height, 400);
+  EXPECT_GT(cg.green, 1000u);
+  EXPECT_GT(cg.blue, 1000u);
+  EXPECT_EQ(cg.red, 0u) << "the target shows although the estimate is exact";
+  EXPECT_EQ(cg.other, 0u);
+  EXPECT_EQ(g.at(0, 0), (Rgb{255, 255, 255}));
+
+  // An identity "estimate" leaves the aligned source on top of the green source, and the red
+  // target shows.
+  const Counts cb = count(render::decode_png(read_file(bad)));
+  EXPECT_GT(cb.red, 1000u);
+
+  // The sidecar names the kind and repeats the caption.
+  const auto side = nlohmann::json::parse(read_file((dir / "good.json").string()));
+  EXPECT_EQ(side.at("format"), "bathbench.figure/1");
+  EXPECT_EQ(side.at("kind"), "pair");
+  EXPECT_EQ(side.at("caption"), info.caption);
+
+  // Same input, same bytes.
+  const std::string again = (dir / "again.png").string();
+  write_pair_figure(again, source, target, T, render::View::back);
+  EXPECT_EQ(read_file(good), read_file(again));
+}
+
+TEST(PairFigure, TwoViewsAndTheStandardPath) {
+  const fs::path dir = fresh_dir("two");
+  const FigureLabel label{"arm_swing", "s1", "standard_cf", ""};
+  const std::string path = figure_path(dir.string(), "pair", label);
+  EXPECT_EQ(fs::path(path).filename(), "pair_arm-swing_s1_standard-cf.png");
+  EXPECT_EQ(fs::path(path).parent_path().filename(), "images");
+  write_pair_figure(path, sheet(), sheet(), Eigen::Isometry3d::Identity(),
+                    render::View::back_and_side, label);
+  const render::Image img = render::decode_png(read_file(path));
+  EXPECT_EQ(img.width, 420);
+  EXPECT_EQ(img.height, 280);
+  // Both panels hold content: blue in the left 60 % and in the right 40 %.
+  bool left = false, right = false;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      if (img.at(x, y) == Rgb{30, 60, 230}) (x < 252 ? left : right) = true;
+    }
+  }
+  EXPECT_TRUE(left);
+  EXPECT_TRUE(right);
+}
+
+TEST(ErrorFigure, RangeFromTheDataAndScaleBar) {
+  const fs::path dir = fresh_dir("error");
+  const Points p = sheet();
+  std::vector<float> e;
+  for (const auto& x : p) e.push_back(2.0f + 10.0f * (x.x() + 0.2f));  // 2 .. 6 mm
+  const std::string png = (dir / "e.png").string();
+  const FigureInfo info = write_error_figure(png, p, e);
+  const auto side = nlohmann::json::parse(read_file((dir / "e.json").string()));
+  EXPECT_NEAR(side.at("data").at("min_mm").get<double>(), 2.0, 1e-5);
+  EXPECT_NEAR(side.at("data").at("max_mm").get<double>(), 6.0, 1e-5);
+  EXPECT_NE(info.caption.find("2.00 mm"), std::string::npos) << info.caption;
+  EXPECT_NE(info.caption.find("6.00 mm"), std::string::npos) << info.caption;
+  const render::Image img = render::decode_png(read_file(png));
+  EXPECT_EQ(img.width, 400 + 28 * 2 + 12);  // the bar's column beside the content
+  EXPECT_THROW(write_error_figure(png, p, {1.0f}), std::invalid_argument);
+  EXPECT_THROW(write_error_figure((dir / "e.jpg").string(), p, e), std::invalid_argument);
+}
+
+TEST(Markdown, PipeTablesHeadingsAndEscaping) {
+  const std::string html = markdown_to_html(
+      "# Table 1\n\nRuntime [s] <median>\n\n| posture | paper |\n|---|---:|\n| tilt | 0.49 |\n"
+      "| a \\| b | `x` |\n\n- one\n- **two**\n");
+  EXPECT_NE(html.find("<h3>Table 1</h3>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<p>Runtime [s] &lt;median&gt;</p>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<tr><th>posture</th><th>paper</th></tr>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td>tilt</td><td class=\"num\">0.49</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td>a | b</td><td><code>x</code></td>"), std::string::npos) << html;
+  EXPECT_EQ(html.find("---"), std::string::npos) << html;
+  EXPECT_NE(html.find("<li><strong>two</strong></li>"), std::string::npos) << html;
+}
+
+TEST(SvgChart, OneBarPerValueAndNaForMissing) {
+  BarChart c;
+  c.title = "t";
+  c.y_label = "runtime [s]";
+  c.groups = {"tilt", "twist"};
+  c.series = {"a", "b"};
+  c.values = {{{1.0, 0.5, 1.5}, {2.0}}, {{3.0}, {}}};
+  const std::string svg = bar_chart_svg(c);
+  const auto n = [&](const std::string& what) {
+    std::size_t k = 0;
+    for (auto pos = svg.find(what); pos != std::string::npos; pos = svg.find(what, pos + 1)) ++k;
+    return k;
+  };
+  EXPECT_EQ(n("<title>"), 3u);  // one per bar with a value
+  EXPECT_EQ(n(">n/a<"), 1u);
+  EXPECT_EQ(n("<path d="), 1u);  // one whisker
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+  EXPECT_EQ(svg.find("http"), std::string::npos);
+  EXPECT_DOUBLE_EQ(nice_axis_max(c), 3.0);
+}
+
+TEST(Report, HoldsEveryImageAndTableAndNoNetworkReference) {
+  const fs::path dir = fresh_dir("report");
+  DemoOptions o;
+  o.points_per_back = 1500;
+  o.repeats = 2;
+  const nlohmann::json results = write_demo_report(dir.string(), o);
+  // A harness-style table file beside the results is embedded.
+  write_file_atomically((dir / "table1_runtime.md").string(),
+                        "| posture | This paper's algorithm |\n|---|---|\n| tilt | 0.123 |\n");
+  write_report_html(dir.string(), results);
+  const std::string html = read_file((dir / "report.html").string());
+
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir / "images")) {
+    if (e.path().extension() != ".png") continue;
+    ++pngs;
+    const std::string bytes = read_file(e.path().string());
+    // Inlined whole: the file's base64 is in the page.
+    EXPECT_NE(html.find(base64(bytes)), std::string::npos) << e.path();
+    EXPECT_NE(html.find(e.path().filename().string()), std::string::npos) << e.path();
+    const auto side =
+        nlohmann::json::parse(read_file(fs::path(e.path()).replace_extension(".json").string()));
+    EXPECT_NE(html.find(escape_html(side.at("caption").get<std::string>())), std::string::npos)
+        << e.path();
+  }
+  // Every figure kind of the demo: 4 back, 1 regions, 12 pair, 4 error, 1 path.
+  EXPECT_EQ(pngs, 22u);
+  std::size_t data_uris = 0;
+  for (auto pos = html.find("src=\"data:image/png;base64,"); pos != std::string::npos;
+       pos = html.find("src=\"data:image/png;base64,", pos + 1)) {
+    ++data_uris;
+  }
+  EXPECT_EQ(data_uris, pngs);
+  for (const char* heading : {"Figure 9 analogue", "Figure 5 analogue", "Figure 10 analogue",
+                              "Per-point error", "Figure 13 analogue"}) {
+    EXPECT_NE(html.find(heading), std::string::npos) << heading;
+  }
+  // The table file, the charts, the failed run and the meta data.
+  EXPECT_NE(html.find("table1_runtime.md"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"num\">0.123</td>"), std::string::npos);
+  EXPECT_NE(html.find("Running time by posture and backend"), std::string::npos);
+  EXPECT_NE(html.find("RMSE z"), std::string::npos);
+  EXPECT_NE(html.find("demo of a failed run"), std::string::npos);
+  EXPECT_NE(html.find("git_revision"), std::string::npos);
+  // Nothing to fetch: no URL of any scheme but data:, no script.
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  std::smatch m;
+  const std::regex src(R"re(src="(?!data:)[^"]*")re");
+  EXPECT_FALSE(std::regex_search(html, m, src)) << m.str();
+
+  // Same inputs, same page.
+  EXPECT_EQ(report_html(dir.string(), results), html);
+}
+
+TEST(Report, LinkedImagesAndDerivedTablesWithoutTableFiles) {
+  const fs::path dir = fresh_dir("linked");
+  DemoOptions o;
+  o.points_per_back = 800;
+  o.repeats = 1;
+  const nlohmann::json results = write_demo_report(dir.string(), o);
+  ReportOptions ro;
+  ro.inline_images = false;
+  const std::string html = report_html(dir.string(), results, ro);
+  EXPECT_EQ(html.find("data:image"), std::string::npos);
+  EXPECT_NE(html.find("src=\"images/pair_tilt_s1_paper.png\""), std::string::npos);
+  EXPECT_NE(html.find("derived from the runs"), std::string::npos);
+  // A run-less results object still gives a page.
+  const std::string empty = report_html(fresh_dir("empty").string(), nlohmann::json::object());
+  EXPECT_NE(empty.find("No runs to chart"), std::string::npos);
+  EXPECT_NE(empty.find("No images"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bathbench::report
