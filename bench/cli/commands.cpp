@@ -9,6 +9,7 @@ int cmd_run(const Args& args);
 int cmd_merge(const Args& args);
 int cmd_generate(const Args& args);
 int cmd_inspect(const Args& args);
+int cmd_plan(const Args& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -20,6 +21,7 @@ const std::vector<Command>& commands() {
        cmd_generate},
       {"inspect", "summary of a sequence folder: frames, points, labels, ground truth",
        cmd_inspect},
+      {"plan", "the scene-to-path pipeline over a sequence: paths and their errors", cmd_plan},
   };
   return table;
 }

@@ -1,0 +1,86 @@
+// `bathbench run --suite FILE --out DIR [--repeats N] [--backends a,b] [--shard K/N]
+// [--threads N]`: the benchmark (bench/harness/README.md). Exit 0 done, 2 bad input,
+// 130 stopped by Ctrl-C (the finished runs are written, marked complete: false).
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "algorithms/registration/registry.hpp"
+#include "bench/cli/arg_parser.hpp"
+#include "bench/harness/outputs.hpp"
+#include "bench/harness/progress.hpp"
+#include "bench/harness/runner.hpp"
+#include "bench/harness/sequences.hpp"
+
+namespace bathbench::cli {
+namespace {
+
+int positive(const std::string& option, const std::string& text, int minimum) {
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < minimum || value > 1000000) {
+    throw std::invalid_argument("run: --" + option + " must be an integer >= " +
+                                std::to_string(minimum) + " (got '" + text + "')");
+  }
+  return static_cast<int>(value);
+}
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (!name.empty()) out.push_back(name);
+  }
+  if (out.empty()) throw std::invalid_argument("run: --backends needs at least one name");
+  return out;
+}
+
+std::string command_line(const std::string& name, const Args& args) {
+  std::string out = "bathbench " + name;
+  for (const auto& arg : args) {
+    out += " ";
+    out += arg.find_first_of(" \t'\"") == std::string::npos ? arg : "'" + arg + "'";
+  }
+  return out;
+}
+
+}  // namespace
+
+int cmd_run(const Args& args) {
+  ArgParser parser("run", "--suite FILE --out DIR [options]");
+  parser.option("suite", "suite file (scenarios/suites/*.json)", true);
+  parser.option("out", "output folder: results.json, tables, report", true);
+  parser.option("repeats", "timed repeats per cell (default: the suite's, else 5)");
+  parser.option("warmup",
+                "untimed runs per cell before the repeats (default: the suite's, else 1)");
+  parser.option("backends", "only these variants or backends, comma-separated");
+  parser.option("shard", "run slice K of N of the run matrix (K/N, 1-based)");
+  parser.option("threads", "threads per backend (default: the suite's, else 1)");
+  parser.flag("quiet", "no progress line on stderr");
+  if (!parser.parse(args)) return 0;
+
+  const std::string out_dir = *parser.get("out");
+  harness::Suite suite = harness::load_suite(*parser.get("suite"), out_dir);
+  harness::expand_all_variants(suite, backend_names());
+  if (const auto names = parser.get("backends"))
+    harness::filter_variants(suite, split_names(*names));
+  if (const auto n = parser.get("repeats")) suite.repeats = positive("repeats", *n, 1);
+  if (const auto n = parser.get("warmup")) suite.warmup = positive("warmup", *n, 0);
+  if (const auto n = parser.get("threads")) suite.threads = positive("threads", *n, 1);
+
+  harness::RunOptions options;
+  if (const auto shard = parser.get("shard")) options.shard = harness::parse_shard(*shard);
+  options.progress = !parser.has("quiet");
+  options.command_line = command_line("run", args);
+  harness::InterruptGuard interrupt;
+  options.stop_requested = [] { return harness::InterruptGuard::requested(); };
+
+  const harness::RunOutcome outcome = harness::run_suite(suite, options, harness::open_sequence);
+  harness::write_run_outputs(out_dir, outcome.results);
+  std::cerr << (outcome.interrupted ? "stopped early; finished runs written to " : "wrote ")
+            << out_dir << "/results.json and the tables\n";
+  return outcome.interrupted ? 130 : 0;
+}
+
+}  // namespace bathbench::cli

@@ -1,0 +1,88 @@
+#include "bench/harness/meta.hpp"
+
+#include <array>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <thread>
+
+#include "bench/harness/build_info.hpp"
+
+namespace bathbench::harness {
+namespace {
+
+// First line of a shell command's stdout, "" when it fails.
+std::string command_output(const std::string& command) {
+  std::FILE* pipe = ::popen((command + " 2>/dev/null").c_str(), "r");
+  if (pipe == nullptr) return "";
+  std::array<char, 512> buffer{};
+  std::string out;
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) out += buffer.data();
+  const int status = ::pclose(pipe);
+  if (status != 0) return "";
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  }
+  return "unknown";
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  ::gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return text;
+}
+
+}  // namespace
+
+nlohmann::json collect_meta(const MetaInput& in) {
+  const std::string git = std::string("git -C '") + BATHBENCH_BUILD_SOURCE_DIR + "' ";
+  std::string revision = command_output(git + "rev-parse HEAD");
+  std::string revision_source = "run time";
+  if (revision.empty()) {
+    revision = BATHBENCH_BUILD_GIT_REVISION;
+    revision_source = "configure time";
+  }
+  nlohmann::json dirty = nullptr;  // unknown outside a work tree
+  if (revision_source == "run time") {
+    dirty = !command_output(git + "status --porcelain --untracked-files=no").empty();
+  }
+  return {
+      {"tool", std::string("bathbench ") + BATHBENCH_BUILD_VERSION},
+      {"git_revision", revision},
+      {"git_revision_from", revision_source},
+      {"git_dirty", dirty},
+      {"compiler", BATHBENCH_BUILD_COMPILER},
+      {"cxx_flags", BATHBENCH_BUILD_FLAGS},
+      {"build_type", BATHBENCH_BUILD_TYPE},
+      {"threads", in.threads},
+      {"cpu_model", cpu_model()},
+      {"hardware_threads", std::thread::hardware_concurrency()},
+      {"date", utc_now()},
+      {"suite", {{"file", in.suite_file}, {"name", in.suite_name}, {"content", in.suite_content}}},
+      {"command_line", in.command_line},
+      {"repeats", in.repeats},
+      {"warmup", in.warmup},
+      {"shard", in.shard},
+      {"matrix", {{"cells", in.cells_total}, {"cells_in_shard", in.cells_in_shard}}},
+  };
+}
+
+bool is_time_field(const std::string& key) {
+  return key == "date" || key == "runtime_s" || key == "stages_s" || key == "latency_median_s" ||
+         key == "latency_p95_s" || key == "frame_latency_s";
+}
+
+}  // namespace bathbench::harness

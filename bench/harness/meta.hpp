@@ -1,0 +1,28 @@
+#pragma once
+// The `meta` object of results.json: what was run, on what, built how (STYLE.md §10).
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace bathbench::harness {
+
+struct MetaInput {
+  std::string suite_file;
+  std::string suite_name;
+  nlohmann::json suite_content;
+  std::string command_line;
+  int threads = 1;
+  int repeats = 5;
+  int warmup = 1;
+  std::string shard = "1/1";
+  int cells_total = 0;
+  int cells_in_shard = 0;
+};
+
+/// Git revision (`git rev-parse HEAD` at run time in the source tree, else the one CMake saw at
+/// configure time), compiler, flags, build type, CPU model, date (UTC) and the inputs above.
+nlohmann::json collect_meta(const MetaInput& input);
+
+/// Fields of results.json that hold times or dates: they differ between otherwise equal runs.
+bool is_time_field(const std::string& key);
+
+}  // namespace bathbench::harness

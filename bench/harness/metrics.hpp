@@ -1,0 +1,61 @@
+#pragma once
+// The accuracy metrics of DESIGN.md ("Metrics"), defined here and nowhere else. All inputs are
+// in the camera frame and in metres; the results are in millimetres and degrees.
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "algorithms/cloud.hpp"
+#include "datasets/io/point_table.hpp"
+
+namespace bathbench::harness {
+
+using Vectors = std::vector<Eigen::Vector3d>;
+
+/// Ground-truth correspondences of a pair (source frame i, target frame j): for every source
+/// point labelled back skin (2) with face >= 0, s_k is the noiseless surface point at
+/// (face, u, v) on mesh i and s*_k the same surface point on mesh j.
+struct Correspondences {
+  Vectors source;  ///< s_k [m]
+  Vectors target;  ///< s*_k [m]
+  std::size_t size() const { return source.size(); }
+};
+
+/// p = (1 - u - v) A + u B + v C on triangle `face`; throws std::invalid_argument when out of
+/// range.
+Eigen::Vector3d surface_point(const Mesh& mesh, int face, float u, float v);
+
+/// Throws std::invalid_argument when the meshes' triangles differ or a face index is out of range.
+Correspondences ground_truth_correspondences(const PointTable& source_frame,
+                                             const Mesh& source_mesh, const Mesh& target_mesh);
+
+/// Least-squares rigid transform mapping from[k] onto to[k] (Kabsch, SVD, no scale).
+/// Throws std::invalid_argument for fewer than 3 pairs or sizes that differ.
+Eigen::Isometry3d best_rigid_transform(const Vectors& from, const Vectors& to);
+
+/// RMSE of nearest-neighbour distances [m] from every `query` point to the `reference` cloud
+/// (one direction, exact, kd-tree). NaN when either cloud is empty.
+double nn_rmse_m(const Points& query, const Points& reference);
+
+struct PairMetrics {
+  double rmse_mm = 0.0;    ///< sqrt(mean |T s_k - s*_k|^2)
+  double rmse_x_mm = 0.0;  ///< the same per axis of the chair frame C
+  double rmse_y_mm = 0.0;
+  double rmse_z_mm = 0.0;
+  double floor_rmse_mm = 0.0;  ///< rmse_mm of the best rigid transform (no rigid T goes lower)
+  double rot_err_deg = 0.0;    ///< angle of R_estimate * R_best^T
+  /// |T c - T_best c| at the centroid c of the s_k: the translation error where the data are,
+  /// independent of where the camera origin lies (a rotation error about a far-away origin
+  /// would otherwise show up as translation).
+  double trans_err_mm = 0.0;
+  double nn_rmse_mm = 0.0;  ///< nn_rmse_m(T * source_back, target_back), in mm
+  int n_points = 0;         ///< correspondences used
+};
+
+/// Everything DESIGN.md defines for one estimate. Ground-truth fields are NaN when there are
+/// fewer than 3 correspondences (recorded data without ground truth); nn_rmse_mm is NaN when a
+/// cloud is empty.
+PairMetrics evaluate_pair(const Correspondences& truth, const Eigen::Isometry3d& T_target_source,
+                          const Eigen::Isometry3d& T_chair_camera, const Points& source_back,
+                          const Points& target_back);
+
+}  // namespace bathbench::harness

@@ -1,0 +1,274 @@
+#include "bench/harness/protocols.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace bathbench::harness {
+namespace {
+
+using nlohmann::json;
+
+json number_or_null(double value) {
+  return std::isfinite(value) ? json(value) : json(nullptr);
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Nearest-rank percentile of a non-empty list.
+double percentile(std::vector<double> values, double share) {
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(share * double(values.size())));
+  return values[std::min(values.size(), std::max<std::size_t>(rank, 1)) - 1];
+}
+
+void check_frames(const SequenceSource& sequence, int needed) {
+  if (sequence.info().frame_count < needed) {
+    throw std::invalid_argument("sequence '" + sequence.info().name + "' has " +
+                                std::to_string(sequence.info().frame_count) +
+                                " frame(s); the protocol needs " + std::to_string(needed));
+  }
+}
+
+Correspondences truth_between(const SequenceSource& sequence, const PointTable& source_frame, int i,
+                              int j) {
+  if (!sequence.info().has_meshes || !source_frame.has_ground_truth()) return {};
+  return ground_truth_correspondences(source_frame, sequence.mesh(i), sequence.mesh(j));
+}
+
+// The fields of a record that come from one registration.
+json run_record(const json& base, int repeat, int i, int j, const Cloud& source,
+                const Cloud& target) {
+  json record = base;
+  record["repeat"] = repeat;
+  record["source_frame"] = i;
+  record["target_frame"] = j;
+  record["n_source_points"] = source.points.size();
+  record["n_target_points"] = target.points.size();
+  return record;
+}
+
+void put_failure(json& record, const std::string& status) {
+  record["status"] = status;
+  record["converged"] = false;
+  record["T_target_source"] = nullptr;
+  record["runtime_s"] = nullptr;
+  record["stages_s"] = nullptr;
+  for (const char* key : {"rmse_mm", "rmse_x_mm", "rmse_y_mm", "rmse_z_mm", "floor_rmse_mm",
+                          "rot_err_deg", "trans_err_mm", "nn_rmse_mm"}) {
+    record[key] = nullptr;
+  }
+}
+
+}  // namespace
+
+const std::vector<ProtocolEntry>& protocols() {
+  static const std::vector<ProtocolEntry> table = {
+      {"pair", run_pair}, {"track", run_track},
+      // {"scene", run_scene},  // the pipeline's protocol (issue 5) goes here
+  };
+  return table;
+}
+
+const ProtocolEntry& find_protocol(const std::string& name) {
+  std::string known;
+  for (const auto& entry : protocols()) {
+    if (entry.name == name) return entry;
+    known += (known.empty() ? "" : ", ") + entry.name;
+  }
+  throw std::invalid_argument("unknown protocol '" + name + "' (known: " + known + ")");
+}
+
+Cloud input_cloud(const PointTable& frame) {
+  Cloud cloud;  // sensor_origin stays (0, 0, 0): the camera, in the camera frame
+  const bool labelled = frame.has_ground_truth();
+  for (std::size_t k = 0; k < frame.size(); ++k) {
+    if (!frame.xyz[k].allFinite()) continue;
+    if (labelled && frame.label[k] != kLabelBack) continue;
+    cloud.points.push_back(frame.xyz[k]);
+  }
+  return cloud;
+}
+
+TimedAlign timed_align(Backend& backend, const Cloud& source, const Cloud& target,
+                       const Eigen::Isometry3d& T_guess) {
+  TimedAlign out;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    out.result = backend.align(source, target, T_guess);
+    out.ok = true;
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  out.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+json transform_json(const Eigen::Isometry3d& T) {
+  json out = json::array();
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out.push_back(T.matrix()(r, c));
+  }
+  return out;
+}
+
+json stages_json(const StageTimes& s, double runtime_s) {
+  const double named =
+      s.downsample_s + s.normals_s + s.keypoints_s + s.features_s + s.coarse_s + s.fine_s;
+  return json{{"downsample_s", s.downsample_s}, {"normals_s", s.normals_s},
+              {"keypoints_s", s.keypoints_s},   {"features_s", s.features_s},
+              {"coarse_s", s.coarse_s},         {"fine_s", s.fine_s},
+              {"other_s", runtime_s - named}};
+}
+
+void put_metrics(json& record, const PairMetrics& m) {
+  record["rmse_mm"] = number_or_null(m.rmse_mm);
+  record["rmse_x_mm"] = number_or_null(m.rmse_x_mm);
+  record["rmse_y_mm"] = number_or_null(m.rmse_y_mm);
+  record["rmse_z_mm"] = number_or_null(m.rmse_z_mm);
+  record["floor_rmse_mm"] = number_or_null(m.floor_rmse_mm);
+  record["rot_err_deg"] = number_or_null(m.rot_err_deg);
+  record["trans_err_mm"] = number_or_null(m.trans_err_mm);
+  record["nn_rmse_mm"] = number_or_null(m.nn_rmse_mm);
+  record["n_points"] = m.n_points;
+}
+
+// Pair (DESIGN.md): the first frame onto the last, ground-truth back points as input, from the
+// identity (the paper registers before against after the movement, Section 4).
+std::vector<json> run_pair(const ProtocolContext& c) {
+  check_frames(c.sequence, 2);
+  const SequenceInfo& info = c.sequence.info();
+  const int i = 0, j = info.frame_count - 1;
+  // Data generation and file reading happen here, outside every timed region.
+  const PointTable source_frame = c.sequence.frame(i);
+  const PointTable target_frame = c.sequence.frame(j);
+  const Cloud source = input_cloud(source_frame), target = input_cloud(target_frame);
+  const Correspondences truth = truth_between(c.sequence, source_frame, i, j);
+  const Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
+
+  std::vector<json> records;
+  for (int w = 0; w < c.warmup; ++w) {
+    if (c.stop_requested()) return records;
+    timed_align(c.backend, source, target, guess);
+    c.tick("warm-up");
+  }
+  for (int r = 0; r < c.repeats; ++r) {
+    if (c.stop_requested()) return records;
+    const TimedAlign run = timed_align(c.backend, source, target, guess);
+    json record = run_record(c.base, r, i, j, source, target);
+    record["inputs"] = source_frame.has_ground_truth() ? "back_points" : "all_points";
+    if (!run.ok) {
+      put_failure(record, "error: " + run.error);
+      record["n_points"] = truth.size();
+    } else {
+      record["status"] = run.result.status;
+      record["converged"] = run.result.converged;
+      record["T_target_source"] = transform_json(run.result.T_target_source);
+      record["runtime_s"] = run.runtime_s;
+      record["stages_s"] = stages_json(run.result.stages, run.runtime_s);
+      record["iterations"] = run.result.iterations;
+      put_metrics(record, evaluate_pair(truth, run.result.T_target_source, info.T_chair_camera,
+                                        source.points, target.points));
+    }
+    records.push_back(record);
+    c.tick("repeat " + std::to_string(r + 1) + "/" + std::to_string(c.repeats));
+  }
+  return records;
+}
+
+// Track (DESIGN.md): frame k-1 onto frame k, warm-started from the previous increment (a
+// constant-velocity guess), chained to frame 0 as the paper chains T (Eqs. 20-23):
+// T_k_0 = T_k_{k-1} * T_{k-1}_0. A registration that throws keeps the guess and is counted.
+std::vector<json> run_track(const ProtocolContext& c) {
+  check_frames(c.sequence, 2);
+  const SequenceInfo& info = c.sequence.info();
+  const int limit = c.suite.track.max_frames > 0
+                        ? std::min(info.frame_count, c.suite.track.max_frames)
+                        : info.frame_count;
+  std::vector<int> index;
+  for (int f = 0; f < limit; f += c.suite.track.stride) index.push_back(f);
+  if (index.size() < 2) throw std::invalid_argument("track: fewer than 2 frames after stride");
+
+  std::vector<Cloud> clouds;
+  std::vector<Correspondences> truth(index.size());  // frame 0 -> frame index[k]
+  const PointTable first = c.sequence.frame(0);
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    clouds.push_back(input_cloud(k == 0 ? first : c.sequence.frame(index[k])));
+    if (k > 0) truth[k] = truth_between(c.sequence, first, 0, index[k]);
+  }
+  const std::size_t last = index.size() - 1;
+
+  std::vector<json> records;
+  for (int w = 0; w < c.warmup; ++w) {
+    if (c.stop_requested()) return records;
+    timed_align(c.backend, clouds[0], clouds[1], Eigen::Isometry3d::Identity());
+    c.tick("warm-up");
+  }
+  for (int r = 0; r < c.repeats; ++r) {
+    Eigen::Isometry3d T_k_0 = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
+    StageTimes stage_sum;
+    std::vector<double> latency, frame_rmse;
+    std::vector<int> frame_index;
+    std::string status = "ok";
+    bool converged = true;
+    int failed = 0;
+    for (std::size_t k = 1; k <= last; ++k) {
+      if (c.stop_requested()) return records;  // a half track is no result
+      const TimedAlign run = timed_align(c.backend, clouds[k - 1], clouds[k], guess);
+      Eigen::Isometry3d increment = guess;
+      if (run.ok) {
+        increment = run.result.T_target_source;
+        converged = converged && run.result.converged;
+        if (run.result.status != "ok" && status == "ok") {
+          status = "frame " + std::to_string(index[k]) + ": " + run.result.status;
+        }
+        const StageTimes& s = run.result.stages;
+        stage_sum.downsample_s += s.downsample_s;
+        stage_sum.normals_s += s.normals_s;
+        stage_sum.keypoints_s += s.keypoints_s;
+        stage_sum.features_s += s.features_s;
+        stage_sum.coarse_s += s.coarse_s;
+        stage_sum.fine_s += s.fine_s;
+      } else {
+        ++failed;
+        converged = false;
+        if (status == "ok") status = "frame " + std::to_string(index[k]) + ": error: " + run.error;
+      }
+      T_k_0 = increment * T_k_0;
+      guess = increment;
+      latency.push_back(run.runtime_s);
+      frame_index.push_back(index[k]);
+      frame_rmse.push_back(evaluate_pair(truth[k], T_k_0, info.T_chair_camera, {}, {}).rmse_mm);
+    }
+    double total_s = 0.0;
+    for (double t : latency) total_s += t;
+    json record = run_record(c.base, r, 0, index[last], clouds[0], clouds[last]);
+    record["inputs"] = first.has_ground_truth() ? "back_points" : "all_points";
+    record["status"] = status;
+    record["converged"] = converged;
+    record["frames_failed"] = failed;
+    record["T_target_source"] = transform_json(T_k_0);
+    record["runtime_s"] = total_s;
+    record["stages_s"] = stages_json(stage_sum, total_s);
+    record["latency_median_s"] = median(latency);
+    record["latency_p95_s"] = percentile(latency, 0.95);
+    record["frame_index"] = frame_index;
+    record["frame_latency_s"] = latency;
+    json rmse = json::array();
+    for (double value : frame_rmse) rmse.push_back(number_or_null(value));
+    record["frame_rmse_mm"] = rmse;
+    put_metrics(record, evaluate_pair(truth[last], T_k_0, info.T_chair_camera, clouds[0].points,
+                                      clouds[last].points));
+    records.push_back(record);
+    c.tick("repeat " + std::to_string(r + 1) + "/" + std::to_string(c.repeats));
+  }
+  return records;
+}
+
+}  // namespace bathbench::harness

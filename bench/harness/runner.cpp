@@ -1,0 +1,160 @@
+#include "bench/harness/runner.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "algorithms/registration/registry.hpp"
+#include "bench/harness/meta.hpp"
+#include "bench/harness/progress.hpp"
+#include "bench/harness/protocols.hpp"
+
+namespace bathbench::harness {
+namespace {
+
+using nlohmann::json;
+
+bool has_setting(Backend& backend, const std::string& name) {
+  for (const auto& setting : backend.settings().all()) {
+    if (setting.name == name) return true;
+  }
+  return false;
+}
+
+// A fresh backend with the variant's settings and the run's thread count.
+std::unique_ptr<Backend> configured_backend(const Suite& suite, const VariantSpec& variant) {
+  std::unique_ptr<Backend> backend;
+  try {
+    backend = make_backend(variant.backend);
+    if (has_setting(*backend, "threads") && !variant.set.count("threads")) {
+      backend->settings().set("threads", std::to_string(suite.threads));
+    }
+    for (const auto& [key, value] : variant.set) backend->settings().set(key, value);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(suite.file + ": variant '" + variant.variant + "': " + e.what());
+  }
+  return backend;
+}
+
+json seed_of(const SequenceSpec& spec, const SequenceInfo& info) {
+  std::string text;
+  if (const auto it = info.generator.find("seed"); it != info.generator.end()) {
+    text = it->second;
+  } else if (const auto it2 = spec.set.find("seed"); it2 != spec.set.end()) {
+    text = it2->second;
+  }
+  if (text.empty()) return nullptr;
+  char* end = nullptr;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+  return *end == '\0' ? json(value) : json(text);
+}
+
+json base_record(const Cell& cell, const SequenceSpec& spec, const SequenceSource& sequence,
+                 const VariantSpec& variant, Backend& backend, int threads) {
+  const SequenceInfo& info = sequence.info();
+  std::string subject;
+  if (const auto it = spec.set.find("subject"); it != spec.set.end()) {
+    subject = it->second;
+  } else if (const auto it2 = info.generator.find("subject"); it2 != info.generator.end()) {
+    subject = it2->second;
+  }
+  json settings = json::object();
+  for (const auto& setting : backend.settings().all()) settings[setting.name] = setting.get();
+  return {
+      {"cell", cell.index},          {"backend", variant.backend}, {"variant", variant.variant},
+      {"label", backend.label()},    {"settings", settings},       {"scenario", info.name},
+      {"subject", subject},          {"posture", info.posture},    {"protocol", cell.protocol},
+      {"seed", seed_of(spec, info)}, {"sequence", spec.to_json()}, {"threads", threads},
+  };
+}
+
+}  // namespace
+
+void check_suite(const Suite& suite) {
+  for (const auto& protocol : suite.protocols) {
+    try {
+      find_protocol(protocol);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(suite.file + ": protocols: " + e.what());
+    }
+  }
+  for (const auto& variant : suite.variants) configured_backend(suite, variant);
+}
+
+void sort_runs(json& runs) {
+  std::stable_sort(runs.begin(), runs.end(), [](const json& a, const json& b) {
+    const auto key = [](const json& r) {
+      return std::make_pair(r.at("cell").get<int>(), r.at("repeat").get<int>());
+    };
+    return key(a) < key(b);
+  });
+}
+
+RunOutcome run_suite(const Suite& suite, const RunOptions& options, const SequenceOpener& open) {
+  check_suite(suite);
+#ifdef _OPENMP
+  omp_set_num_threads(suite.threads);  // for any OpenMP region a backend leaves at its default
+#endif
+  const std::vector<Cell> all = build_matrix(suite);
+  const std::vector<Cell> cells = shard_slice(all, options.shard);
+
+  MetaInput meta_input;
+  meta_input.suite_file = suite.file;
+  meta_input.suite_name = suite.name;
+  meta_input.suite_content = suite.content;
+  meta_input.command_line = options.command_line;
+  meta_input.threads = suite.threads;
+  meta_input.repeats = suite.repeats;
+  meta_input.warmup = suite.warmup;
+  meta_input.shard = options.shard.text();
+  meta_input.cells_total = static_cast<int>(all.size());
+  meta_input.cells_in_shard = static_cast<int>(cells.size());
+
+  RunOutcome outcome;
+  json runs = json::array();
+  Progress progress(static_cast<int>(cells.size()) * (suite.warmup + suite.repeats),
+                    options.progress);
+  int open_index = -1;
+  std::unique_ptr<SequenceSource> sequence;
+  for (const Cell& cell : cells) {
+    if (options.stop_requested()) {
+      outcome.interrupted = true;
+      break;
+    }
+    const SequenceSpec& spec = suite.sequences[cell.sequence];
+    const VariantSpec& variant = suite.variants[cell.variant];
+    if (cell.sequence != open_index) {
+      progress.set_task("opening " + spec.label());
+      sequence = open(spec);
+      open_index = cell.sequence;
+    }
+    std::unique_ptr<Backend> backend = configured_backend(suite, variant);
+    progress.set_task(variant.variant + " | " + spec.label() + " | " + cell.protocol);
+    ProtocolContext context{*sequence,
+                            *backend,
+                            suite,
+                            suite.repeats,
+                            suite.warmup,
+                            base_record(cell, spec, *sequence, variant, *backend, suite.threads),
+                            options.stop_requested,
+                            [&](const std::string& what) { progress.tick(what); }};
+    for (auto& record : find_protocol(cell.protocol).run(context)) runs.push_back(record);
+  }
+  if (options.stop_requested()) outcome.interrupted = true;
+  progress.finish(outcome.interrupted ? "interrupted" : "done");
+
+  sort_runs(runs);
+  json meta = collect_meta(meta_input);
+  meta["complete"] = !outcome.interrupted;
+  json variants = json::array();
+  for (const auto& v : suite.variants) variants.push_back(v.variant);
+  meta["variants"] = variants;
+  outcome.results = {{"format", kResultsFormat}, {"meta", meta}, {"runs", runs}};
+  return outcome;
+}
+
+}  // namespace bathbench::harness

@@ -1,0 +1,242 @@
+#include "bench/harness/suite.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include "datasets/io/atomic_file.hpp"
+
+namespace bathbench::harness {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw std::invalid_argument(file_ + ": " + key + ": " + what);
+  }
+
+  void only_keys(const json& object, const std::string& where,
+                 const std::set<std::string>& allowed) const {
+    if (!object.is_object()) fail(where, "must be an object");
+    for (const auto& item : object.items()) {
+      if (!allowed.count(item.key())) {
+        fail(where.empty() ? item.key() : where + "." + item.key(), "unknown key");
+      }
+    }
+  }
+
+  std::string text(const json& value, const std::string& key) const {
+    if (!value.is_string()) fail(key, "must be a string");
+    return value.get<std::string>();
+  }
+
+  int positive_int(const json& value, const std::string& key, int minimum) const {
+    if (!value.is_number_integer() || value.get<long long>() < minimum) {
+      fail(key, "must be an integer >= " + std::to_string(minimum));
+    }
+    return value.get<int>();
+  }
+
+  // {"key": value}: strings stay as they are, numbers and booleans as JSON writes them.
+  Overrides overrides(const json& value, const std::string& key) const {
+    if (!value.is_object()) fail(key, "must be an object of key: value");
+    Overrides out;
+    for (const auto& item : value.items()) {
+      const json& v = item.value();
+      if (v.is_string()) {
+        out[item.key()] = v.get<std::string>();
+      } else if (v.is_number() || v.is_boolean()) {
+        out[item.key()] = v.dump();
+      } else {
+        fail(key + "." + item.key(), "must be a string, number or boolean");
+      }
+    }
+    return out;
+  }
+
+ private:
+  std::string file_;
+};
+
+std::string join_path(const fs::path& base, const std::string& relative) {
+  const fs::path p(relative);
+  return (p.is_absolute() ? p : base / p).lexically_normal().string();
+}
+
+}  // namespace
+
+json SequenceSpec::to_json() const {
+  if (!folder.empty()) return json{{"folder", folder}};
+  return json{{"scenario", scenario}, {"set", set}};
+}
+
+std::string SequenceSpec::label() const {
+  if (!folder.empty()) return fs::path(folder).filename().string();
+  std::string out = fs::path(scenario).stem().string();
+  if (const auto it = set.find("subject"); it != set.end()) out += " " + it->second;
+  return out;
+}
+
+Suite parse_suite(const json& j, const std::string& file, const std::string& out_dir) {
+  const Reader r(file);
+  r.only_keys(j, "",
+              {"format", "name", "description", "repeats", "warmup", "threads", "protocols",
+               "sequences", "sequence_set", "variants", "track"});
+  Suite suite;
+  suite.file = file;
+  suite.content = j;
+  if (!j.contains("format") || r.text(j["format"], "format") != "bathbench.suite/1") {
+    r.fail("format", "must be \"bathbench.suite/1\"");
+  }
+  suite.name = j.contains("name") ? r.text(j["name"], "name") : fs::path(file).stem().string();
+  if (j.contains("description")) suite.description = r.text(j["description"], "description");
+  if (j.contains("repeats")) suite.repeats = r.positive_int(j["repeats"], "repeats", 1);
+  if (j.contains("warmup")) suite.warmup = r.positive_int(j["warmup"], "warmup", 0);
+  if (j.contains("threads")) suite.threads = r.positive_int(j["threads"], "threads", 1);
+  if (j.contains("track")) {
+    r.only_keys(j["track"], "track", {"stride", "max_frames"});
+    const json& t = j["track"];
+    if (t.contains("stride")) suite.track.stride = r.positive_int(t["stride"], "track.stride", 1);
+    if (t.contains("max_frames")) {
+      suite.track.max_frames = r.positive_int(t["max_frames"], "track.max_frames", 0);
+      if (suite.track.max_frames == 1) r.fail("track.max_frames", "must be 0 (all) or >= 2");
+    }
+  }
+
+  if (!j.contains("protocols") || !j["protocols"].is_array() || j["protocols"].empty()) {
+    r.fail("protocols", "must be a non-empty array of protocol names");
+  }
+  for (std::size_t i = 0; i < j["protocols"].size(); ++i) {
+    suite.protocols.push_back(r.text(j["protocols"][i], "protocols[" + std::to_string(i) + "]"));
+  }
+
+  const fs::path suite_dir = fs::path(file).parent_path();
+  Overrides common;
+  if (j.contains("sequence_set")) common = r.overrides(j["sequence_set"], "sequence_set");
+  if (!j.contains("sequences") || !j["sequences"].is_array() || j["sequences"].empty()) {
+    r.fail("sequences", "must be a non-empty array");
+  }
+  for (std::size_t i = 0; i < j["sequences"].size(); ++i) {
+    const std::string key = "sequences[" + std::to_string(i) + "]";
+    const json& s = j["sequences"][i];
+    r.only_keys(s, key, {"scenario", "set", "subjects", "folder", "relative_to"});
+    if (s.contains("scenario") == s.contains("folder")) {
+      r.fail(key, "needs exactly one of \"scenario\" and \"folder\"");
+    }
+    if (s.contains("folder")) {
+      if (s.contains("set") || s.contains("subjects")) {
+        r.fail(key, "a recorded folder takes no \"set\" or \"subjects\"");
+      }
+      const std::string base = s.contains("relative_to")
+                                   ? r.text(s["relative_to"], key + ".relative_to")
+                                   : std::string("suite");
+      SequenceSpec spec;
+      if (base == "suite") {
+        spec.folder = join_path(suite_dir, r.text(s["folder"], key + ".folder"));
+      } else if (base == "out") {
+        spec.folder = join_path(out_dir, r.text(s["folder"], key + ".folder"));
+      } else {
+        r.fail(key + ".relative_to", "must be \"suite\" or \"out\"");
+      }
+      suite.sequences.push_back(spec);
+      continue;
+    }
+    if (s.contains("relative_to")) r.fail(key + ".relative_to", "only applies to a folder");
+    SequenceSpec spec;
+    spec.scenario = join_path(suite_dir, r.text(s["scenario"], key + ".scenario"));
+    spec.set = common;
+    if (s.contains("set")) {
+      for (const auto& [k, v] : r.overrides(s["set"], key + ".set")) spec.set[k] = v;
+    }
+    if (!s.contains("subjects")) {
+      suite.sequences.push_back(spec);
+      continue;
+    }
+    if (!s["subjects"].is_array() || s["subjects"].empty()) {
+      r.fail(key + ".subjects", "must be a non-empty array of subject names");
+    }
+    if (spec.set.count("subject")) r.fail(key + ".subjects", "conflicts with set.subject");
+    for (std::size_t k = 0; k < s["subjects"].size(); ++k) {
+      SequenceSpec one = spec;
+      one.set["subject"] = r.text(s["subjects"][k], key + ".subjects[" + std::to_string(k) + "]");
+      suite.sequences.push_back(one);
+    }
+  }
+
+  if (!j.contains("variants")) r.fail("variants", "is required (an array, or \"all\")");
+  const json& variants = j["variants"];
+  if (variants.is_string()) {
+    if (variants.get<std::string>() != "all") r.fail("variants", "must be an array or \"all\"");
+    suite.all_variants = true;
+  } else if (variants.is_array() && !variants.empty()) {
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      const std::string key = "variants[" + std::to_string(i) + "]";
+      VariantSpec v;
+      if (variants[i].is_string()) {
+        v.backend = v.variant = variants[i].get<std::string>();
+      } else {
+        r.only_keys(variants[i], key, {"variant", "backend", "set"});
+        if (!variants[i].contains("backend")) r.fail(key + ".backend", "is required");
+        v.backend = r.text(variants[i]["backend"], key + ".backend");
+        v.variant = variants[i].contains("variant")
+                        ? r.text(variants[i]["variant"], key + ".variant")
+                        : v.backend;
+        if (variants[i].contains("set")) v.set = r.overrides(variants[i]["set"], key + ".set");
+      }
+      if (!seen.insert(v.variant).second) {
+        r.fail(key + ".variant", "'" + v.variant + "' appears twice (name variants apart)");
+      }
+      suite.variants.push_back(v);
+    }
+  } else {
+    r.fail("variants", "must be a non-empty array or \"all\"");
+  }
+  return suite;
+}
+
+Suite load_suite(const std::string& path, const std::string& out_dir) {
+  json j;
+  try {
+    j = json::parse(read_file(path));
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(path + ": not valid JSON: " + e.what());
+  }
+  return parse_suite(j, path, out_dir);
+}
+
+void expand_all_variants(Suite& suite, const std::vector<std::string>& backend_names) {
+  if (!suite.all_variants) return;
+  suite.variants.clear();
+  for (const auto& name : backend_names) suite.variants.push_back({name, name, {}});
+  suite.all_variants = false;
+}
+
+void filter_variants(Suite& suite, const std::vector<std::string>& names) {
+  if (names.empty()) return;
+  for (const auto& name : names) {
+    const bool found =
+        std::any_of(suite.variants.begin(), suite.variants.end(),
+                    [&](const auto& v) { return v.variant == name || v.backend == name; });
+    if (!found) {
+      throw std::invalid_argument("--backends: '" + name + "' is not a variant or backend of " +
+                                  suite.file);
+    }
+  }
+  std::vector<VariantSpec> kept;
+  for (const auto& v : suite.variants) {
+    if (std::find(names.begin(), names.end(), v.variant) != names.end() ||
+        std::find(names.begin(), names.end(), v.backend) != names.end()) {
+      kept.push_back(v);
+    }
+  }
+  suite.variants = kept;
+}
+
+}  // namespace bathbench::harness

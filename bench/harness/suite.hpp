@@ -1,0 +1,63 @@
+#pragma once
+// A suite (scenarios/suites/*.json, format bathbench.suite/1): which sequences, which backend
+// variants, which protocols, how many repeats. See bench/harness/README.md for the file format.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace bathbench::harness {
+
+using Overrides = std::map<std::string, std::string>;  ///< key -> value text
+
+/// One sequence: a scenario generated in memory with overrides, or a recorded folder.
+struct SequenceSpec {
+  std::string scenario;  ///< scenario file (path as the run sees it), or ""
+  Overrides set;         ///< scenario overrides (`generate --set key=value`)
+  std::string folder;    ///< recorded folder, or ""
+  /// {"scenario": FILE, "set": {...}} or {"folder": DIR}: what a result record names.
+  nlohmann::json to_json() const;
+  std::string label() const;  ///< short, for the progress bar
+};
+
+/// A backend under a name: {"variant": "paper_fast", "backend": "paper", "set": {...}}.
+struct VariantSpec {
+  std::string variant;
+  std::string backend;
+  Overrides set;
+};
+
+struct TrackOptions {
+  int stride = 1;      ///< register every stride-th frame onto the previous one used
+  int max_frames = 0;  ///< frames used from the start (0: all)
+};
+
+struct Suite {
+  std::string file;  ///< where it was read from
+  std::string name;
+  std::string description;
+  std::vector<SequenceSpec> sequences;
+  std::vector<VariantSpec> variants;  ///< empty with all_variants: every registered backend
+  bool all_variants = false;
+  std::vector<std::string> protocols;  ///< "pair", "track", ...
+  int repeats = 5;                     ///< timed runs per cell
+  int warmup = 1;                      ///< untimed runs per cell before them
+  int threads = 1;                     ///< threads every backend gets
+  TrackOptions track;
+  nlohmann::json content;  ///< the file as read (recorded in results.json meta)
+};
+
+/// Parses a suite. Paths of scenarios and folders are relative to the suite file's folder, or
+/// to `out_dir` for folders with "relative_to": "out". Unknown keys, wrong types and bad values
+/// throw std::invalid_argument naming `file` and the key.
+Suite parse_suite(const nlohmann::json& json, const std::string& file, const std::string& out_dir);
+Suite load_suite(const std::string& path, const std::string& out_dir);
+
+/// Replaces "variants": "all" by one variant per name in `backend_names` (registry order).
+void expand_all_variants(Suite& suite, const std::vector<std::string>& backend_names);
+
+/// Keeps the variants whose variant or backend name is in `names` (the --backends filter);
+/// throws std::invalid_argument when a name matches nothing.
+void filter_variants(Suite& suite, const std::vector<std::string>& names);
+
+}  // namespace bathbench::harness

@@ -1,0 +1,29 @@
+#pragma once
+// The paper's two tables made from results.json (pair-protocol records), beside the paper's own
+// values (Tables 1-2 of the paper, /work/shared/paper/README.md), plus a track table when the
+// results hold track runs. Markdown for people, CSV (long format) for scripts.
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace bathbench::harness {
+
+struct Table {
+  std::string markdown;
+  std::string csv;
+};
+
+/// Table 1: runtime per posture x variant, median over repeats and subjects with [min-max],
+/// an average row, the paper's Table 1 beside it and the paper's reductions (66.18 %, 96.29 %).
+Table runtime_table(const nlohmann::json& results);
+/// Table 2: RMSE and x/y/z (chair frame) per posture x variant, the rigid floor, an average row,
+/// the paper's Table 2 beside the paper's algorithm.
+Table rmse_table(const nlohmann::json& results);
+/// Track protocol: per-frame latency (median, p95) and the accumulated error at the last frame.
+Table track_table(const nlohmann::json& results);
+bool has_protocol(const nlohmann::json& results, const std::string& protocol);
+
+/// Writes table1_runtime.{md,csv}, table2_rmse.{md,csv} and (with track runs)
+/// table_track.{md,csv} into out_dir, atomically.
+void write_tables(const std::string& out_dir, const nlohmann::json& results);
+
+}  // namespace bathbench::harness

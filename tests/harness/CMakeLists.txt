@@ -1,0 +1,10 @@
+# Harness tests: metrics goldens, suites, shards and merge, tables, and small end-to-end runs.
+if(TARGET bathbench_harness)
+  bathbench_test(test_harness_metrics SOURCES test_metrics.cpp LIBS bathbench_harness)
+  bathbench_test(test_harness_tables SOURCES test_tables.cpp LIBS bathbench_harness)
+  if(TARGET bathbench_registration AND TARGET bathbench_sequence)
+    bathbench_test(test_harness_suite SOURCES test_suite.cpp LIBS bathbench_harness)
+    bathbench_test(test_harness_run SOURCES test_run.cpp LIBS bathbench_harness)
+    bathbench_test(test_harness_recompute SOURCES test_recompute.cpp LIBS bathbench_harness)
+  endif()
+endif()

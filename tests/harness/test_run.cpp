@@ -1,0 +1,219 @@
+// The harness end to end on a small fake sequence with the `icp` backend: every record field,
+// determinism apart from timings, shards that merge into the whole run, failures recorded as
+// failed runs, Ctrl-C between runs, and the files written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "bench/harness/merge.hpp"
+#include "bench/harness/meta.hpp"
+#include "bench/harness/outputs.hpp"
+#include "bench/harness/runner.hpp"
+#include "datasets/io/atomic_file.hpp"
+#include "fake_sequence.hpp"
+
+namespace bathbench::harness {
+namespace {
+
+using nlohmann::json;
+
+// "scenario": "fake" with set keys frames, bend_mm, samples (per triangle).
+std::unique_ptr<SequenceSource> open_fake(const SequenceSpec& spec) {
+  test::FakeMotion motion;
+  motion.total_angle_deg = 3.0;
+  motion.total_translation_m = Eigen::Vector3d(0.008, -0.004, 0.006);
+  if (spec.set.count("frames")) motion.frames = std::stoi(spec.set.at("frames"));
+  if (spec.set.count("bend_mm")) motion.bend_m = std::stod(spec.set.at("bend_mm")) / 1000.0;
+  if (spec.set.count("samples")) motion.samples_per_triangle = std::stoi(spec.set.at("samples"));
+  return std::make_unique<test::FakeSequence>(motion);
+}
+
+Suite fake_suite(const std::string& sequences_json, const std::string& protocols = R"(["pair"])") {
+  const json j =
+      json::parse(R"({"format": "bathbench.suite/1", "name": "fake", "repeats": 2,
+      "warmup": 1, "protocols": )" +
+                  protocols + R"(, "sequences": )" + sequences_json + R"(, "variants": ["icp"]})");
+  return parse_suite(j, "fake_suite.json", "out");
+}
+
+RunOptions quiet() {
+  RunOptions options;
+  options.progress = false;
+  options.command_line = "test";
+  return options;
+}
+
+// A copy without the fields that hold times.
+json without_times(const json& j) {
+  if (j.is_object()) {
+    json out = json::object();
+    for (const auto& item : j.items()) {
+      if (!is_time_field(item.key())) out[item.key()] = without_times(item.value());
+    }
+    return out;
+  }
+  if (j.is_array()) {
+    json out = json::array();
+    for (const auto& v : j) out.push_back(without_times(v));
+    return out;
+  }
+  return j;
+}
+
+TEST(Run, PairAndTrackRecordsCarryEveryField) {
+  const Suite suite =
+      fake_suite(R"([{"scenario": "fake", "set": {"frames": 4}}])", R"(["pair", "track"])");
+  const RunOutcome outcome = run_suite(suite, quiet(), open_fake);
+  EXPECT_FALSE(outcome.interrupted);
+  const json& results = outcome.results;
+  EXPECT_EQ(results.at("format"), "bathbench.results/1");
+  const json& meta = results.at("meta");
+  for (const char* key : {"git_revision", "compiler", "cxx_flags", "build_type", "threads",
+                          "cpu_model", "date", "suite", "command_line"}) {
+    EXPECT_TRUE(meta.contains(key)) << key;
+  }
+  EXPECT_EQ(meta.at("threads"), 1);
+  EXPECT_EQ(meta.at("complete"), true);
+  const json& runs = results.at("runs");
+  ASSERT_EQ(runs.size(), 4u);  // (pair, track) x 2 repeats
+
+  // The ground-truth correspondences: back points of frame 0 with a face.
+  const PointTable frame0 = open_fake({"fake", {{"frames", "4"}}, ""})->frame(0);
+  int n_truth = 0;
+  for (std::size_t k = 0; k < frame0.size(); ++k) {
+    n_truth += frame0.label[k] == kLabelBack && frame0.face[k] >= 0 ? 1 : 0;
+  }
+  for (const json& run : runs) {
+    SCOPED_TRACE(run.dump());
+    for (const char* key :
+         {"backend",       "variant",      "scenario",     "subject",         "posture",
+          "protocol",      "source_frame", "target_frame", "repeat",          "seed",
+          "sequence",      "status",       "converged",    "T_target_source", "runtime_s",
+          "stages_s",      "rmse_mm",      "rmse_x_mm",    "rmse_y_mm",       "rmse_z_mm",
+          "floor_rmse_mm", "rot_err_deg",  "trans_err_mm", "nn_rmse_mm",      "n_points"}) {
+      EXPECT_TRUE(run.contains(key)) << key;
+    }
+    EXPECT_EQ(run.at("backend"), "icp");
+    EXPECT_EQ(run.at("subject"), "s1");
+    EXPECT_EQ(run.at("posture"), "tilt");
+    EXPECT_EQ(run.at("seed"), 7);
+    EXPECT_EQ(run.at("sequence"), json::parse(R"({"scenario": "fake", "set": {"frames": "4"}})"));
+    EXPECT_EQ(run.at("status"), "ok");
+    EXPECT_EQ(run.at("T_target_source").size(), 16u);
+    EXPECT_EQ(run.at("source_frame"), 0);
+    EXPECT_EQ(run.at("target_frame"), 3);
+    EXPECT_EQ(run.at("n_points"), n_truth);
+    // A rigid motion: the floor is 0 up to float rounding of the mesh; ICP lands within 2 mm.
+    EXPECT_LT(run.at("floor_rmse_mm").get<double>(), 0.01);
+    EXPECT_LT(run.at("rmse_mm").get<double>(), 2.0);
+    EXPECT_LT(run.at("nn_rmse_mm").get<double>(), 3.0);
+    double stages = 0.0;
+    for (const auto& item : run.at("stages_s").items()) stages += item.value().get<double>();
+    EXPECT_NEAR(stages, run.at("runtime_s").get<double>(), 1e-9);  // stages add up
+    const json& T = run.at("T_target_source");
+    EXPECT_EQ(T[12], 0.0);  // row-major: the last row is 0 0 0 1
+    EXPECT_EQ(T[15], 1.0);
+  }
+  const json& track = runs[2];
+  EXPECT_EQ(track.at("protocol"), "track");
+  EXPECT_EQ(track.at("frame_latency_s").size(), 3u);  // frames 1..3
+  EXPECT_EQ(track.at("frame_rmse_mm").size(), 3u);
+  EXPECT_EQ(track.at("frame_index"), json::parse("[1, 2, 3]"));
+  EXPECT_TRUE(track.contains("latency_median_s"));
+  EXPECT_TRUE(track.contains("latency_p95_s"));
+  EXPECT_NEAR(track.at("frame_rmse_mm").back().get<double>(), track.at("rmse_mm").get<double>(),
+              1e-9);
+}
+
+TEST(Run, SameInputsGiveTheSameBytesApartFromTimes) {
+  const Suite suite =
+      fake_suite(R"([{"scenario": "fake", "set": {"frames": 3}}])", R"(["pair", "track"])");
+  const json a = run_suite(suite, quiet(), open_fake).results;
+  const json b = run_suite(suite, quiet(), open_fake).results;
+  EXPECT_EQ(without_times(a).dump(), without_times(b).dump());
+  EXPECT_NE(a.at("runs")[0].at("runtime_s"), nullptr);
+}
+
+TEST(Run, TwoShardsMergeIntoTheWholeRun) {
+  const Suite suite = fake_suite(
+      R"([{"scenario": "fake", "set": {"frames": 3}},
+          {"scenario": "fake", "set": {"frames": 3, "bend_mm": 4}}])",
+      R"(["pair", "track"])");
+  const json whole = run_suite(suite, quiet(), open_fake).results;
+  RunOptions first = quiet(), second = quiet();
+  first.shard = {1, 2};
+  second.shard = {2, 2};
+  const json a = run_suite(suite, first, open_fake).results;
+  const json b = run_suite(suite, second, open_fake).results;
+  EXPECT_EQ(a.at("runs").size() + b.at("runs").size(), whole.at("runs").size());
+  const json merged = merge_results({b, a}, {"b.json", "a.json"});  // any order
+  EXPECT_EQ(without_times(merged.at("runs")).dump(), without_times(whole.at("runs")).dump());
+  EXPECT_EQ(merged.at("meta").at("complete"), true);
+  EXPECT_EQ(merge_results({a}, {"a.json"}).at("meta").at("complete"), false);  // half missing
+  EXPECT_THROW(merge_results({a, a}, {"a.json", "a.json"}), std::invalid_argument);
+  json other = b;
+  other["meta"]["suite"]["content"]["repeats"] = 3;
+  EXPECT_THROW(merge_results({a, other}, {"a.json", "other.json"}), std::invalid_argument);
+}
+
+TEST(Run, ABackendThatThrowsIsAFailedRunAndTheSuiteGoesOn) {
+  const Suite suite =
+      fake_suite(R"([{"scenario": "fake", "set": {"samples": 0}}, {"scenario": "fake"}])");
+  const json runs = run_suite(suite, quiet(), open_fake).results.at("runs");
+  ASSERT_EQ(runs.size(), 4u);
+  for (int r = 0; r < 2; ++r) {
+    const std::string status = runs[r].at("status");
+    EXPECT_EQ(status.rfind("error: ", 0), 0u) << status;
+    EXPECT_EQ(runs[r].at("converged"), false);
+    EXPECT_TRUE(runs[r].at("rmse_mm").is_null());
+    EXPECT_TRUE(runs[r].at("T_target_source").is_null());
+  }
+  EXPECT_EQ(runs[2].at("status"), "ok");
+  EXPECT_EQ(runs[3].at("status"), "ok");
+}
+
+TEST(Run, NoRigidEstimateBeatsTheFloorOfABendingSheet) {
+  const Suite suite = fake_suite(R"([{"scenario": "fake", "set": {"bend_mm": 6}}])");
+  const json runs = run_suite(suite, quiet(), open_fake).results.at("runs");
+  for (const json& run : runs) {
+    EXPECT_GT(run.at("floor_rmse_mm").get<double>(), 0.5);
+    EXPECT_GE(run.at("rmse_mm").get<double>(), run.at("floor_rmse_mm").get<double>() - 1e-9);
+  }
+}
+
+TEST(Run, StopRequestStopsBetweenRunsAndMarksResultsIncomplete) {
+  const Suite suite = fake_suite(R"([{"scenario": "fake"}, {"scenario": "fake"}])");
+  RunOptions options = quiet();
+  int calls = 0;
+  options.stop_requested = [&] { return ++calls > 3; };  // after the first cell's runs
+  const RunOutcome outcome = run_suite(suite, options, open_fake);
+  EXPECT_TRUE(outcome.interrupted);
+  EXPECT_EQ(outcome.results.at("meta").at("complete"), false);
+  EXPECT_LT(outcome.results.at("runs").size(), 4u);
+}
+
+TEST(Run, OutputsAreWrittenWholeAndReadBack) {
+  const Suite suite = fake_suite(R"([{"scenario": "fake"}])", R"(["pair", "track"])");
+  const json results = run_suite(suite, quiet(), open_fake).results;
+  const std::string dir = std::string(BATHBENCH_BINARY_DIR) + "/test_harness_outputs";
+  std::filesystem::remove_all(dir);
+  write_run_outputs(dir, results);
+  std::set<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    files.insert(entry.path().filename().string());
+  }
+  const std::set<std::string> expected = {
+      "results.json",    "table1_runtime.md", "table1_runtime.csv", "table2_rmse.md",
+      "table2_rmse.csv", "table_track.md",    "table_track.csv"};
+  for (const auto& name : expected) EXPECT_TRUE(files.count(name)) << name;
+  for (const auto& name : files) {
+    EXPECT_TRUE(expected.count(name) || name == "images" || name == "report.html")
+        << "unexpected file " << name;  // no temporary left behind
+  }
+  EXPECT_EQ(read_results(dir + "/results.json"), results);
+  EXPECT_NE(read_file(dir + "/table2_rmse.md").find("| tilting | ICP |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bathbench::harness

@@ -1,0 +1,207 @@
+// Suite files: the shipped suites parse and reference real files and backends; mistakes are
+// errors that name the file and the key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "algorithms/registration/registry.hpp"
+#include "bench/harness/run_matrix.hpp"
+#include "bench/harness/runner.hpp"
+#include "bench/harness/suite.hpp"
+
+namespace bathbench::harness {
+namespace {
+
+using nlohmann::json;
+const std::string kSuites = std::string(BATHBENCH_SOURCE_DIR) + "/scenarios/suites/";
+
+json minimal() {
+  return json::parse(R"({
+    "format": "bathbench.suite/1",
+    "protocols": ["pair"],
+    "sequences": [{"scenario": "../postures/tilt.json", "subjects": ["s1", "s2"],
+                   "set": {"seed": 3}}],
+    "variants": ["icp", {"variant": "icp_loose", "backend": "icp", "set": {}}]
+  })");
+}
+
+// The message of the std::invalid_argument that parsing `j` throws ("" when it does not).
+std::string error_of(const json& j) {
+  try {
+    parse_suite(j, "dir/my_suite.json", "out");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Suite, MinimalSuiteExpandsSubjectsAndResolvesPaths) {
+  const Suite s = parse_suite(minimal(), "scenarios/suites/x.json", "out");
+  ASSERT_EQ(s.sequences.size(), 2u);
+  EXPECT_EQ(s.sequences[0].scenario, "scenarios/postures/tilt.json");
+  EXPECT_EQ(s.sequences[0].set.at("subject"), "s1");
+  EXPECT_EQ(s.sequences[1].set.at("subject"), "s2");
+  EXPECT_EQ(s.sequences[1].set.at("seed"), "3");  // numbers become their JSON text
+  EXPECT_EQ(s.sequences[0].to_json(), json::parse(R"({"scenario": "scenarios/postures/tilt.json",
+                            "set": {"seed": "3", "subject": "s1"}})"));
+  ASSERT_EQ(s.variants.size(), 2u);
+  EXPECT_EQ(s.variants[1].variant, "icp_loose");
+  EXPECT_EQ(s.variants[1].backend, "icp");
+  EXPECT_EQ(s.repeats, 5);  // the defaults
+  EXPECT_EQ(s.warmup, 1);
+  EXPECT_EQ(s.threads, 1);
+  EXPECT_EQ(s.name, "x");
+}
+
+TEST(Suite, FoldersAreRelativeToTheSuiteOrToTheOutDir) {
+  json j = minimal();
+  j["sequences"] =
+      json::parse(R"([{"folder": "rec/a"}, {"folder": "recorded/b", "relative_to": "out"}])");
+  const Suite s = parse_suite(j, "scenarios/suites/x.json", "out/smoke");
+  EXPECT_EQ(s.sequences[0].folder, "scenarios/suites/rec/a");
+  EXPECT_EQ(s.sequences[1].folder, "out/smoke/recorded/b");
+  EXPECT_EQ(s.sequences[1].to_json(), json({{"folder", "out/smoke/recorded/b"}}));
+}
+
+TEST(Suite, UnknownKeysAreErrorsNamingFileAndKey) {
+  json top = minimal();
+  top["repeat"] = 3;
+  EXPECT_EQ(error_of(top), "dir/my_suite.json: repeat: unknown key");
+  json in_sequence = minimal();
+  in_sequence["sequences"][0]["subject"] = "s1";
+  EXPECT_EQ(error_of(in_sequence), "dir/my_suite.json: sequences[0].subject: unknown key");
+  json in_variant = minimal();
+  in_variant["variants"][1]["settings"] = json::object();
+  EXPECT_EQ(error_of(in_variant), "dir/my_suite.json: variants[1].settings: unknown key");
+  json in_track = minimal();
+  in_track["track"] = {{"strides", 2}};
+  EXPECT_EQ(error_of(in_track), "dir/my_suite.json: track.strides: unknown key");
+}
+
+TEST(Suite, BadValuesAreErrorsNamingFileAndKey) {
+  const auto expect_error = [](json j, const std::string& key) {
+    const std::string message = error_of(j);
+    EXPECT_NE(message.find("dir/my_suite.json: " + key), std::string::npos)
+        << "key " << key << ", message: '" << message << "'";
+  };
+  json j = minimal();
+  j.erase("format");
+  expect_error(j, "format");
+  j = minimal();
+  j["repeats"] = 0;
+  expect_error(j, "repeats");
+  j = minimal();
+  j["threads"] = "two";
+  expect_error(j, "threads");
+  j = minimal();
+  j["protocols"] = json::array();
+  expect_error(j, "protocols");
+  j = minimal();
+  j["variants"][1]["variant"] = "icp";  // the same name twice
+  expect_error(j, "variants[1].variant");
+  j = minimal();
+  j["variants"][1].erase("backend");
+  expect_error(j, "variants[1].backend");
+  j = minimal();
+  j["sequences"][0]["folder"] = "x";  // scenario and folder
+  expect_error(j, "sequences[0]");
+  j = minimal();
+  j["sequences"][0]["set"]["subject"] = "s1";  // with "subjects"
+  expect_error(j, "sequences[0].subjects");
+  j = minimal();
+  j["sequences"][0]["set"]["noise"] = json::object();
+  expect_error(j, "sequences[0].set.noise");
+  j = minimal();
+  j["sequences"] = json::parse(R"([{"folder": "a", "relative_to": "home"}])");
+  expect_error(j, "sequences[0].relative_to");
+  j = minimal();
+  j["variants"] = "some";
+  expect_error(j, "variants");
+}
+
+TEST(Suite, UnknownBackendSettingOrProtocolFailsTheCheckBeforeAnyRun) {
+  Suite s = parse_suite(minimal(), "dir/my_suite.json", "out");
+  EXPECT_NO_THROW(check_suite(s));
+  s.variants[1].set["no_such_setting"] = "1";
+  try {
+    check_suite(s);
+    FAIL() << "no error for an unknown setting";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("dir/my_suite.json: variant 'icp_loose'"), std::string::npos) << what;
+    EXPECT_NE(what.find("no_such_setting"), std::string::npos) << what;
+  }
+  Suite p = parse_suite(minimal(), "dir/my_suite.json", "out");
+  p.protocols = {"pear"};
+  EXPECT_THROW(check_suite(p), std::invalid_argument);
+  Suite b = parse_suite(minimal(), "dir/my_suite.json", "out");
+  b.variants[0].backend = "nope";
+  EXPECT_THROW(check_suite(b), std::invalid_argument);
+}
+
+TEST(Suite, BackendsFilterKeepsVariantsByVariantOrBackendName) {
+  Suite s = parse_suite(minimal(), "dir/my_suite.json", "out");
+  filter_variants(s, {"icp_loose"});
+  ASSERT_EQ(s.variants.size(), 1u);
+  EXPECT_EQ(s.variants[0].variant, "icp_loose");
+  Suite t = parse_suite(minimal(), "dir/my_suite.json", "out");
+  filter_variants(t, {"icp"});
+  EXPECT_EQ(t.variants.size(), 2u);
+  EXPECT_THROW(filter_variants(t, {"paper"}), std::invalid_argument);
+}
+
+TEST(Suite, ShippedSuitesParseAndNameExistingFilesAndBackends) {
+  for (const char* name : {"paper_tables.json", "smoke.json", "variants.json"}) {
+    SCOPED_TRACE(name);
+    Suite s = load_suite(kSuites + name, "out");
+    expand_all_variants(s, backend_names());
+    EXPECT_NO_THROW(check_suite(s));
+    for (const auto& sequence : s.sequences) {
+      if (!sequence.scenario.empty()) {
+        EXPECT_TRUE(std::filesystem::exists(sequence.scenario)) << sequence.scenario;
+      }
+    }
+  }
+  const Suite paper = load_suite(kSuites + "paper_tables.json", "out");
+  EXPECT_EQ(paper.sequences.size(), 8u);  // 4 postures x 2 subjects
+  EXPECT_EQ(paper.protocols, std::vector<std::string>{"pair"});
+  EXPECT_EQ(build_matrix(paper).size(), 24u);
+  Suite all = load_suite(kSuites + "variants.json", "out");
+  expand_all_variants(all, backend_names());
+  EXPECT_EQ(all.variants.size(), backend_names().size());
+  const Suite smoke = load_suite(kSuites + "smoke.json", "out/smoke");
+  bool has_folder = false;
+  for (const auto& sequence : smoke.sequences) has_folder = has_folder || !sequence.folder.empty();
+  EXPECT_TRUE(has_folder);
+}
+
+TEST(Shard, SlicesPartitionTheMatrix) {
+  Suite s = parse_suite(minimal(), "x.json", "out");
+  s.protocols = {"pair", "track"};
+  const std::vector<Cell> all = build_matrix(s);
+  ASSERT_EQ(all.size(), 8u);  // 2 sequences x 2 protocols x 2 variants
+  for (int n = 1; n <= 10; ++n) {
+    std::vector<int> hits(all.size(), 0);
+    for (int k = 1; k <= n; ++k) {
+      const auto slice = shard_slice(all, {k, n});
+      for (const auto& cell : slice) ++hits[cell.index];
+      EXPECT_EQ(shard_slice(all, {k, n}).size(), slice.size());  // deterministic
+    }
+    for (int h : hits) EXPECT_EQ(h, 1) << "n = " << n;  // every cell in exactly one slice
+  }
+  const auto half = shard_slice(all, {2, 2});
+  ASSERT_EQ(half.size(), 4u);
+  EXPECT_EQ(half[0].index, 1);
+  EXPECT_EQ(half[3].index, 7);
+}
+
+TEST(Shard, ParsesKOverN) {
+  EXPECT_EQ(parse_shard("3/4").k, 3);
+  EXPECT_EQ(parse_shard("3/4").n, 4);
+  for (const char* bad : {"0/4", "5/4", "4", "a/b", "1/0", "1/", "/2", "1/2x", "-1/2"}) {
+    EXPECT_THROW(parse_shard(bad), std::invalid_argument) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace bathbench::harness
