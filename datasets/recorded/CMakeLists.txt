@@ -1,9 +1,5 @@
 # bathbench_recorded: readers of recorded data without ground truth (plain PCD/PLY folders,
-# TUM RGB-D depth PNGs). Added by datasets/CMakeLists.txt or, until it lists this folder, by
-# datasets/io/CMakeLists.txt: whichever comes second returns here.
-if(TARGET bathbench_recorded)
-  return()
-endif()
+# TUM RGB-D depth PNGs).
 add_library(bathbench_recorded
   plain_folder.cpp
   png16.cpp
