@@ -1,8 +1,11 @@
 #include "datasets/synthetic/skinned_body.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "datasets/synthetic/spine_motion.hpp"
 
@@ -87,6 +90,16 @@ std::vector<Eigen::Isometry3d> SkinnedBody::bone_transforms(const Posture& postu
 }
 
 BodySurface SkinnedBody::pose(const Posture& posture) const {
+  const std::pair<const char*, double> fields[] = {{"flexion_deg", posture.flexion_deg},
+                                                   {"lateral_bend_deg", posture.lateral_bend_deg},
+                                                   {"axial_twist_deg", posture.axial_twist_deg},
+                                                   {"trunk_recline_deg", posture.trunk_recline_deg},
+                                                   {"arm_swing_deg", posture.arm_swing_deg},
+                                                   {"breathing", posture.breathing},
+                                                   {"sway_m", posture.sway_m.sum()}};
+  for (const auto& [name, value] : fields)
+    if (!std::isfinite(value))
+      throw std::invalid_argument(std::string("posture: ") + name + " is not finite");
   const std::vector<Eigen::Isometry3d> g = bone_transforms(posture);
   // v' = v + sum_i w_i ((R_i - I) v + t_i): exactly v when every bone is at identity.
   std::vector<Eigen::Matrix3f> dr(g.size());

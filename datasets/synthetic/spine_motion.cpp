@@ -19,14 +19,14 @@ struct LevelRom {
 // most flexion per level (12-17 deg against 4-6 in the upper thorax), the thoracic levels nearly
 // all the axial rotation (8-9 deg against 1-2 in the lumbar spine).
 constexpr std::array<LevelRom, kSpineLevels> kRom{{
-    {"T1-T2", 4, 5, 9},
-    {"T2-T3", 4, 6, 8},
+    {"T1-T2", 4, 6, 9},
+    {"T2-T3", 4, 5, 8},
     {"T3-T4", 4, 5, 8},
     {"T4-T5", 4, 6, 8},
     {"T5-T6", 4, 6, 8},
     {"T6-T7", 5, 6, 8},
     {"T7-T8", 6, 6, 8},
-    {"T8-T9", 6, 6, 6},
+    {"T8-T9", 6, 6, 7},
     {"T9-T10", 6, 6, 4},
     {"T10-T11", 9, 7, 2},
     {"T11-T12", 12, 9, 2},

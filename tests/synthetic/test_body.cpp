@@ -9,6 +9,7 @@
 #include "datasets/synthetic/anthropometry.hpp"
 #include "datasets/synthetic/body.hpp"
 #include "datasets/synthetic/skinned_body.hpp"
+#include "datasets/synthetic/spine_motion.hpp"
 #include "tests/synthetic/body_test_util.hpp"
 
 namespace bathbench {
@@ -83,6 +84,46 @@ TEST(MakeBody, SpecValues) {
   EXPECT_THROW(make_body("makehuman:", subject_preset("s1")), std::invalid_argument);
   EXPECT_THROW(make_body("makehuman:/nonexistent/folder", subject_preset("s1")),
                std::runtime_error);
+}
+
+// White & Panjabi's levels: the shares add to 1; per level the lumbar spine carries the most
+// flexion and the thoracic spine the most axial rotation.
+TEST(SpineMotion, SharesFollowTheRangesOfMotion) {
+  const Eigen::Vector3d all = spine_share(0, kSpineLevels - 1);
+  EXPECT_NEAR((all - Eigen::Vector3d::Ones()).norm(), 0.0, 1e-12);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i = 0; i < kSpineLevels; ++i) sum += spine_share(i, i);
+  EXPECT_NEAR((sum - Eigen::Vector3d::Ones()).norm(), 0.0, 1e-12);
+  const Eigen::Vector3d l4l5 = spine_share(spine_level("L4-L5"), spine_level("L4-L5"));
+  const Eigen::Vector3d t4t5 = spine_share(spine_level("T4-T5"), spine_level("T4-T5"));
+  EXPECT_GT(l4l5.x(), 3.0 * t4t5.x());
+  EXPECT_GT(t4t5.z(), 3.0 * l4l5.z());
+  const Eigen::Vector3d lumbar = spine_share(spine_level("L1-L2"), spine_level("L5-S1"));
+  EXPECT_NEAR(lumbar.x(), 74.0 / 150.0, 1e-12);
+  EXPECT_NEAR(lumbar.z(), 9.0 / 83.0, 1e-12);
+  EXPECT_THROW(spine_level("C5-C6"), std::invalid_argument);
+  // Signs: flexion takes +Y toward -Z, bend toward +X, twist takes -Z (the front) toward -X.
+  Posture p;
+  p.flexion_deg = 30;
+  EXPECT_LT((spine_rotation(p, Eigen::Vector3d::Ones()) * Eigen::Vector3d::UnitY()).z(), -0.4);
+  p = Posture{};
+  p.lateral_bend_deg = 30;
+  EXPECT_GT((spine_rotation(p, Eigen::Vector3d::Ones()) * Eigen::Vector3d::UnitY()).x(), 0.4);
+  p = Posture{};
+  p.axial_twist_deg = 30;
+  EXPECT_LT((spine_rotation(p, Eigen::Vector3d::Ones()) * -Eigen::Vector3d::UnitZ()).x(), -0.4);
+}
+
+TEST(SkinnedBodyPose, RejectsNonFinitePostures) {
+  const auto body = make_procedural_body(subject_preset("s1"));
+  Posture p;
+  p.axial_twist_deg = std::nan("");
+  try {
+    body->pose(p);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("axial_twist_deg"), std::string::npos);
+  }
 }
 
 std::vector<double> breadths(const Anthropometry& a) {
@@ -271,15 +312,15 @@ std::vector<Motion> trunk_motions() {
 // The back is not rigid: a rigid fit leaves > 1 mm, and the back moves by centimetres (a 15-20
 // deg trunk motion over a 50 cm back moves its upper half by 5-15 cm).
 TEST_F(ProceduralBody, TrunkMotionsDeformTheBack) {
-  for (const Body* b : {s1_, s2_}) {
+  for (const auto& [subject, b] : {std::pair{"s1", s1_}, std::pair{"s2", s2_}}) {
     const BodySurface& rest = b->rest();
     const std::vector<int> back = vertices_with_label(rest, kLabelBack);
     for (const Motion& m : trunk_motions()) {
       const BodySurface posed = b->pose(m.posture);
       const double residual = kabsch_residual(rest.mesh, posed.mesh, back);
       const double motion = rms_motion(rest.mesh, posed.mesh, back);
-      std::cout << "[ measure  ] " << m.name << ": back RMS motion " << motion * 1000
-                << " mm, Kabsch residual " << residual * 1000 << " mm\n";
+      std::cout << "[ measure  ] " << subject << " " << m.name << ": back RMS motion "
+                << motion * 1000 << " mm, Kabsch residual " << residual * 1000 << " mm\n";
       EXPECT_GT(residual, 0.001) << m.name;
       EXPECT_LT(residual, motion) << m.name;  // identity is a rigid candidate
       EXPECT_GT(motion, 0.01) << m.name;
