@@ -431,6 +431,10 @@ void write_pcd(const std::string& path, const PointTable& cloud, PcdEncoding enc
       bytes += '\n';
     }
   } else {
+    if (encoding == PcdEncoding::kBinaryCompressed && n * columns * 4 > UINT32_MAX) {
+      throw std::invalid_argument(path + ": " + std::to_string(n) +
+                                  " points exceed binary_compressed's 4 GB size field");
+    }
     std::string raw(n * columns * 4, '\0');
     for (std::size_t c = 0; c < columns; ++c) {
       for (std::size_t i = 0; i < n; ++i) {

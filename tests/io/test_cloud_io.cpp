@@ -89,16 +89,6 @@ TEST_P(RoundTrip, KeepsEveryValueAndNaN) {
   EXPECT_TRUE(out.sensor_orientation.coeffs().isApprox(in.sensor_orientation.coeffs(), 0.0f));
 }
 
-TEST_P(RoundTrip, ZeroPoints) {
-  const auto [format, truth, organized] = GetParam();
-  if (organized) GTEST_SKIP() << "an empty cloud has no rows";
-  const PointTable in = make_cloud(0, 1, truth);
-  const PointTable out = read_cloud(write_as(scratch_dir(), format, in));
-  EXPECT_EQ(out.size(), 0u);
-  EXPECT_EQ(out.width, 0u);
-  EXPECT_EQ(out.height, 1u);
-}
-
 TEST_P(RoundTrip, AllNaNReadsFine) {
   const auto [format, truth, organized] = GetParam();
   PointTable in = make_cloud(8, organized ? 4 : 1, truth);
@@ -121,6 +111,19 @@ INSTANTIATE_TEST_SUITE_P(AllEncodings, RoundTrip,
                                                               Format::kPlyBinary),
                                             ::testing::Bool(), ::testing::Bool()),
                          round_trip_name);
+
+TEST(CloudIo, ZeroPointsInEveryEncoding) {
+  const fs::path dir = scratch_dir();
+  for (const Format f : {Format::kPcdAscii, Format::kPcdBinary, Format::kPcdCompressed,
+                         Format::kPlyAscii, Format::kPlyBinary}) {
+    for (const bool truth : {false, true}) {
+      const PointTable out = read_cloud(write_as(dir, f, make_cloud(0, 1, truth)));
+      EXPECT_EQ(out.size(), 0u) << format_name(f);
+      EXPECT_EQ(out.width, 0u) << format_name(f);
+      EXPECT_EQ(out.height, 1u) << format_name(f);
+    }
+  }
+}
 
 TEST(CloudIo, SameCloudGivesSameBytes) {
   const fs::path dir = scratch_dir();
@@ -193,8 +196,13 @@ TEST(CloudIo, WriterRejectsInconsistentTables) {
   t = make_cloud(4, 3, false);
   t.width = 5;
   EXPECT_THROW(write_ply((dir / "a.ply").string(), t), std::invalid_argument);
+  t = make_cloud(4, 1, true);
+  t.label[2] = -1;
+  EXPECT_THROW(write_pcd((dir / "a.pcd").string(), t), std::invalid_argument);
+  EXPECT_THROW(write_ply((dir / "a.ply").string(), t), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir / "a.pcd"));
   EXPECT_FALSE(fs::exists(dir / "a.ply"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0);
 }
 
 // ---- foreign layouts: extra fields, other types, COUNT > 1 ----

@@ -2,6 +2,7 @@
 // Helpers for the io tests: a scratch folder per test and small clouds with known contents.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -14,7 +15,8 @@ namespace bathbench::test {
 /// A fresh empty folder under the system temp dir, named after the running test.
 inline std::filesystem::path scratch_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string("bathbench_io_") + info->test_suite_name() + "_" + info->name();
+  std::string name = std::string("bathbench_io_") + std::to_string(::getpid()) + "_" +
+                     info->test_suite_name() + "_" + info->name();
   for (char& c : name) {
     if (c == '/') c = '_';
   }
