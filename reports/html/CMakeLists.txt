@@ -9,6 +9,7 @@ add_library(bathbench_report
   ${CMAKE_CURRENT_LIST_DIR}/figures.cpp
   ${CMAKE_CURRENT_LIST_DIR}/markdown.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report_html.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run_report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/svg_chart.cpp)
 target_include_directories(bathbench_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bathbench_report

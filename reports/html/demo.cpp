@@ -8,6 +8,7 @@
 #include "datasets/io/atomic_file.hpp"
 #include "reports/html/figures.hpp"
 #include "reports/html/report_html.hpp"
+#include "reports/html/run_report.hpp"
 
 namespace bathbench::report {
 namespace {
@@ -121,44 +122,40 @@ json write_demo_report(const std::string& out_dir, const DemoOptions& o) {
       }
       for (const auto& b : backends) {
         const Eigen::Isometry3d T = disturbed(posture_motion(posture), b.mm, b.deg, rng);
-        const FigureLabel label{posture, subject, b.name, "Synthetic demo data."};
-        if (subject == "s1") {
-          write_pair_figure(figure_path(out_dir, "pair", label), body.back, target, T,
-                            render::View::back_and_side, label);
-        }
-        // Per-point error of this estimate, and the metrics the charts read.
-        std::vector<float> err_mm;
+        // The metrics the charts read, from the same correspondences the error map shows.
         Eigen::Vector3d sq = Eigen::Vector3d::Zero();
         for (std::size_t k = 0; k < body.back.size(); ++k) {
           const Eigen::Vector3d d =
               (T * body.back[k].cast<double>() - target[k].cast<double>()) * 1000.0;
-          err_mm.push_back(static_cast<float>(d.norm()));
           sq += d.cwiseAbs2();
         }
         sq /= static_cast<double>(body.back.size());
-        if (subject == "s1" && b.name == "paper") {
-          write_error_figure(figure_path(out_dir, "error", label), moved_all(body.back, posture),
-                             err_mm, render::View::back, label);
-        }
+        json T_json = json::array();
+        for (int k = 0; k < 16; ++k) T_json.push_back(T.matrix()(k / 4, k % 4));
         std::uniform_real_distribution<double> jitter(0.9, 1.15);
         for (int r = 0; r < o.repeats; ++r) {
-          runs.push_back({{"backend", b.name},
-                          {"variant", b.name},
-                          {"label", b.label},
-                          {"scenario", "demo"},
-                          {"subject", subject},
-                          {"posture", posture},
-                          {"protocol", "pair"},
-                          {"repeat", r},
-                          {"status", "ok"},
-                          {"converged", true},
-                          {"runtime_s", b.runtime_s * jitter(rng)},
-                          {"rmse_mm", std::sqrt(sq.sum())},
-                          {"rmse_x_mm", std::sqrt(sq.x())},
-                          {"rmse_y_mm", std::sqrt(sq.y())},
-                          {"rmse_z_mm", std::sqrt(sq.z())},
-                          {"floor_rmse_mm", posture == "arch" ? 2.5 : 0.1},
-                          {"n_points", body.back.size()}});
+          runs.push_back(
+              {{"backend", b.name},
+               {"variant", b.name},
+               {"label", b.label},
+               {"scenario", "demo"},
+               {"sequence", {{"scenario", "demo/" + posture}, {"set", {{"subject", subject}}}}},
+               {"subject", subject},
+               {"posture", posture},
+               {"protocol", "pair"},
+               {"source_frame", 0},
+               {"target_frame", 29},
+               {"repeat", r},
+               {"status", "ok"},
+               {"converged", true},
+               {"T_target_source", T_json},
+               {"runtime_s", b.runtime_s * jitter(rng)},
+               {"rmse_mm", std::sqrt(sq.sum())},
+               {"rmse_x_mm", std::sqrt(sq.x())},
+               {"rmse_y_mm", std::sqrt(sq.y())},
+               {"rmse_z_mm", std::sqrt(sq.z())},
+               {"floor_rmse_mm", posture == "arch" ? 2.5 : 0.1},
+               {"n_points", body.back.size()}});
         }
       }
     }
@@ -209,9 +206,22 @@ json write_demo_report(const std::string& out_dir, const DemoOptions& o) {
                      "synthetic clouds; the estimates and times are invented."}}},
                   {"runs", runs}};
   write_file_atomically((fs::path(out_dir) / "results.json").string(), results.dump(1) + "\n");
+  // The pair figures and error maps go through the report step, as a harness run would; the
+  // demo's frames: the body's back and where each of its points went.
   ReportOptions ro;
   ro.title = "bathbench report (demo)";
-  write_report_html(out_dir, results, ro);
+  write_run_report(
+      out_dir, results,
+      [&](const json& record) -> std::optional<PairFrames> {
+        if (record.value("subject", "") != "s1") return std::nullopt;  // figures for s1 only
+        PairFrames f;
+        f.source = body.back;
+        f.target = moved_all(body.back, record.at("posture").get<std::string>());
+        f.truth_source = f.source;
+        f.truth_target = f.target;
+        return f;
+      },
+      ro);
   return results;
 }
 

@@ -11,6 +11,7 @@
 #include "reports/html/figures.hpp"
 #include "reports/html/markdown.hpp"
 #include "reports/html/report_html.hpp"
+#include "reports/html/run_report.hpp"
 #include "reports/html/svg_chart.hpp"
 #include "reports/render/image.hpp"
 
@@ -165,6 +166,82 @@ TEST(ErrorFigure, RangeFromTheDataAndScaleBar) {
   EXPECT_THROW(write_error_figure((dir / "e.jpg").string(), p, e), std::invalid_argument);
 }
 
+TEST(RunReport, OneFigurePerCellFromTheMedianRepeatAndFramesFetchedOnce) {
+  const fs::path dir = fresh_dir("run_report");
+  const Points source = sheet();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translate(Eigen::Vector3d(0.0, 0.0, 0.04));
+  const Eigen::Isometry3f Tf = T.cast<float>();
+  Points target;
+  for (const auto& p : source) target.push_back(Tf * p);
+  const auto row = [](const Eigen::Isometry3d& M) {
+    nlohmann::json j = nlohmann::json::array();
+    for (int k = 0; k < 16; ++k) j.push_back(M.matrix()(k / 4, k % 4));
+    return j;
+  };
+  const nlohmann::json seq = {{"scenario", "tilt.json"}, {"set", {{"subject", "s1"}}}};
+  nlohmann::json runs = nlohmann::json::array();
+  // Variant a: three repeats; the median runtime (0.2 s) carries the exact transform, the others
+  // the identity. Variant b: failed only, so no figure.
+  for (const auto& [rt, M] : std::vector<std::pair<double, Eigen::Isometry3d>>{
+           {0.3, Eigen::Isometry3d::Identity()}, {0.2, T}, {0.1, Eigen::Isometry3d::Identity()}}) {
+    runs.push_back({{"protocol", "pair"},
+                    {"variant", "a"},
+                    {"posture", "tilt"},
+                    {"subject", "s1"},
+                    {"sequence", seq},
+                    {"source_frame", 0},
+                    {"target_frame", 9},
+                    {"status", "ok"},
+                    {"runtime_s", rt},
+                    {"T_target_source", row(M)},
+                    {"repeat", static_cast<int>(runs.size())}});
+  }
+  runs.push_back({{"protocol", "pair"},
+                  {"variant", "b"},
+                  {"posture", "tilt"},
+                  {"subject", "s1"},
+                  {"sequence", seq},
+                  {"source_frame", 0},
+                  {"target_frame", 9},
+                  {"status", "error: x"},
+                  {"T_target_source", nullptr}});
+  runs.push_back({{"protocol", "pair"},
+                  {"variant", "c"},
+                  {"posture", "tilt"},
+                  {"subject", "s1"},
+                  {"sequence", seq},
+                  {"source_frame", 0},
+                  {"target_frame", 9},
+                  {"status", "ok"},
+                  {"runtime_s", 1.0},
+                  {"T_target_source", row(T)}});
+  int calls = 0;
+  const auto figures = write_run_report(dir.string(), {{"runs", runs}},
+                                        [&](const nlohmann::json&) -> std::optional<PairFrames> {
+                                          ++calls;
+                                          PairFrames f;
+                                          f.source = source;
+                                          f.target = target;
+                                          f.truth_source = source;
+                                          f.truth_target = target;
+                                          return f;
+                                        });
+  EXPECT_EQ(calls, 1);            // one sequence and frame pair, shared by the variants
+  ASSERT_EQ(figures.size(), 4u);  // a and c: a pair figure and an error map each
+  const fs::path a = dir / "images" / "pair_tilt_s1_a.png";
+  ASSERT_TRUE(fs::exists(a));
+  EXPECT_FALSE(fs::exists(dir / "images" / "pair_tilt_s1_b.png"));
+  // The median repeat is the exact one: no red shows.
+  EXPECT_EQ(count(render::decode_png(read_file(a.string()))).red, 0u);
+  // Exact estimate: every error is zero and the map says so.
+  const auto side =
+      nlohmann::json::parse(read_file((dir / "images" / "error_tilt_s1_a.json").string()));
+  EXPECT_NEAR(side.at("data").at("rmse_mm").get<double>(), 0.0, 1e-3);
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  EXPECT_THROW(transform_from_json(nlohmann::json::array({1, 2, 3})), std::invalid_argument);
+}
+
 TEST(Markdown, PipeTablesHeadingsAndEscaping) {
   const std::string html = markdown_to_html(
       "# Table 1\n\nRuntime [s] <median>\n\n| posture | paper |\n|---|---:|\n| tilt | 0.49 |\n"
@@ -224,8 +301,9 @@ TEST(Report, HoldsEveryImageAndTableAndNoNetworkReference) {
     EXPECT_NE(html.find(escape_html(side.at("caption").get<std::string>())), std::string::npos)
         << e.path();
   }
-  // Every figure kind of the demo: 4 back, 1 regions, 12 pair, 4 error, 1 path.
-  EXPECT_EQ(pngs, 22u);
+  // Every figure kind of the demo (figures for s1): 4 back, 1 regions, 4 postures x 3 backends
+  // pair and error, 1 path.
+  EXPECT_EQ(pngs, 30u);
   std::size_t data_uris = 0;
   for (auto pos = html.find("src=\"data:image/png;base64,"); pos != std::string::npos;
        pos = html.find("src=\"data:image/png;base64,", pos + 1)) {

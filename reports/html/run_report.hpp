@@ -1,0 +1,45 @@
+#pragma once
+// The report step of `bathbench run` and `merge`: figures for the runs of a results.json, then
+// report.html. Frames are not in results.json, so the caller (the harness, which can regenerate
+// a record's sequence) hands them over through a callback; this file decides which records get
+// figures, names the files, and draws them.
+#include <Eigen/Geometry>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reports/html/figures.hpp"
+#include "reports/html/report_html.hpp"
+
+namespace bathbench::report {
+
+/// The clouds of one pair-protocol record, camera frame, metres.
+struct PairFrames {
+  Points source, target;  ///< the registration's inputs (source frame i, target frame j)
+  /// Optional ground truth (same size): s_k on frame i and s*_k, where that surface point went in
+  /// frame j. Empty: no error map.
+  Points truth_source, truth_target;
+  /// Optional: draw in the chair frame (Y up), so the side view stays level when the camera is
+  /// pitched. Without it the camera frame is used.
+  std::optional<Eigen::Isometry3d> T_chair_camera;
+};
+
+/// Returns the frames of a record (a pair-protocol record of results["runs"]), or nullopt to skip
+/// it. Called once per distinct (sequence, source_frame, target_frame); the result is reused for
+/// every variant of that sequence.
+using PairFramesFn = std::function<std::optional<PairFrames>(const nlohmann::json& record)>;
+
+/// For every pair-protocol posture × subject × variant with status ok, the repeat with the median
+/// runtime gets a Figure 10 analogue (back and side view) and, with ground truth, an error map
+/// whose range is shared by the variants of that posture and subject (so colours compare).
+/// Then write_report_html(). Returns the figures written.
+std::vector<FigureInfo> write_run_report(const std::string& out_dir, const nlohmann::json& results,
+                                         const PairFramesFn& frames,
+                                         const ReportOptions& options = {});
+
+/// 16 row-major numbers (results.json) to a transform; throws std::invalid_argument otherwise.
+Eigen::Isometry3d transform_from_json(const nlohmann::json& m);
+
+}  // namespace bathbench::report
