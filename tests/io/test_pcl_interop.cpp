@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "datasets/io/atomic_file.hpp"
 #include "datasets/io/cloud_io.hpp"
 #include "tests/io/test_support.hpp"
 
@@ -104,6 +105,28 @@ TEST(PclInterop, ReadsOrganizedPcdWithNaNWrittenByPcl) {
     }
     expect_points(cloud, t, encoding == 0 ? 1e-7f : 0.0f);
   }
+}
+
+TEST(PclInterop, ReadsPaddedBlobsWrittenByPcl) {
+  // PCLPointCloud2 of PointXYZ has a 16-byte record: PCL's blob writers describe the 4 padding
+  // bytes as a "_" field (binary: present in each record; compressed: left out).
+  const auto dir = scratch_dir();
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (int i = 0; i < 9; ++i) {
+    cloud.push_back(
+        pcl::PointXYZ(0.1f * static_cast<float>(i), -0.2f, 1.0f + static_cast<float>(i)));
+  }
+  pcl::PCLPointCloud2 blob;
+  pcl::toPCLPointCloud2(cloud, blob);
+  ASSERT_EQ(blob.point_step, 16u);
+  pcl::PCDWriter writer;
+  const std::string binary = (dir / "blob_b.pcd").string(), packed = (dir / "blob_c.pcd").string();
+  ASSERT_EQ(writer.writeBinary(binary, blob), 0);
+  ASSERT_EQ(writer.writeBinaryCompressed(packed, blob), 0);
+  const std::string header = read_file(binary).substr(0, 200);
+  EXPECT_NE(header.find("FIELDS x y z _"), std::string::npos) << header;
+  expect_points(cloud, read_pcd(binary), 0.0f);
+  expect_points(cloud, read_pcd(packed), 0.0f);
 }
 
 TEST(PclInterop, PclReadsOursInEveryEncoding) {
