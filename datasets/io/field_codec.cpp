@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -41,7 +42,12 @@ bool parse_u64(std::string_view s, uint64_t* out) {
 bool parse_double(std::string_view s, double* out) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
-  return ec == std::errc() && end == s.data() + s.size();
+  if (end != s.data() + s.size()) return false;
+  if (ec == std::errc::result_out_of_range) {  // 1e400 -> inf, 1e-400 -> 0, as strtod does
+    *out = std::strtod(std::string(s).c_str(), nullptr);
+    return true;
+  }
+  return ec == std::errc();
 }
 
 double load_scalar(const char* p, ScalarType t, bool swap) {

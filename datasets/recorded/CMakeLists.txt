@@ -3,6 +3,7 @@
 add_library(bathbench_recorded
   plain_folder.cpp
   png16.cpp
+  recorded.cpp
   tum_depth.cpp)
 target_include_directories(bathbench_recorded PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bathbench_recorded PUBLIC bathbench_io

@@ -18,4 +18,8 @@ std::unique_ptr<SequenceSource> open_plain_folder(const std::string& dir, double
 /// frame is its depth image back-projected to an organized cloud, NaN where depth is 0.
 std::unique_ptr<SequenceSource> open_tum_depth(const std::string& dir);
 
+/// open_tum_depth when `dir` has a depth.txt, else open_plain_folder (a bathbench.sequence/1
+/// folder with sequence.json is datasets/sequence's to open, not this).
+std::unique_ptr<SequenceSource> open_recorded(const std::string& dir, double fps = 30.0);
+
 }  // namespace bathbench

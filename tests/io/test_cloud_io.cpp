@@ -213,17 +213,20 @@ TEST(CloudIo, PcdAsciiWithExtraFieldsAndTypes) {
               "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"
               "FIELDS x y z rgb normal_x curvature intensity hist label\n"
               "SIZE 8 8 8 4 4 4 2 1 2\nTYPE F F F F F F U I U\nCOUNT 1 1 1 1 1 1 1 3 1\n"
-              "WIDTH 2\nHEIGHT 1\nVIEWPOINT 1 2 3 1 0 0 0\nPOINTS 2\nDATA ascii\n"
+              "WIDTH 3\nHEIGHT 1\nVIEWPOINT 1 2 3 1 0 0 0\nPOINTS 3\nDATA ascii\n"
               "0.5 -1.25 2 4.2108e+06 0.1 0.01 7 1 2 3 2\n"
-              "nan nan nan 0 0 0 0 -1 -2 -3 1\n");
+              "nan -nan NaN 0 0 0 0 -1 -2 -3 1\n"
+              "+1e400 -inf 1e-400 0 0 0 0 -1 -2 -3 1\n");
   const PointTable t = read_pcd(path.string());
-  ASSERT_EQ(t.size(), 2u);
+  ASSERT_EQ(t.size(), 3u);
   EXPECT_EQ(t.xyz[0], Eigen::Vector3f(0.5f, -1.25f, 2.0f));
   EXPECT_TRUE(t.xyz[1].array().isNaN().all());
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(t.xyz[2], Eigen::Vector3f(inf, -inf, 0.0f));  // out of range: as strtod reads it
   EXPECT_EQ(t.sensor_origin, Eigen::Vector3f(1, 2, 3));
   ASSERT_TRUE(t.has_ground_truth());  // label alone: the other columns get their defaults
-  EXPECT_EQ(t.label, (std::vector<int32_t>{2, 1}));
-  EXPECT_EQ(t.face, (std::vector<int32_t>{-1, -1}));
+  EXPECT_EQ(t.label, (std::vector<int32_t>{2, 1, 1}));
+  EXPECT_EQ(t.face, (std::vector<int32_t>{-1, -1, -1}));
 }
 
 /// A binary record of the layout below: x F8, pad "_" 2 bytes, normal U1 x3, z F4, y I2, face I4.

@@ -212,6 +212,15 @@ TEST(TumDepth, BackProjectsEveryPixel) {
   EXPECT_THROW(seq->frame(3), std::out_of_range);
 }
 
+TEST(Recorded, OpenRecordedPicksTheReader) {
+  const fs::path tum = make_tum_folder();
+  EXPECT_EQ(open_recorded(tum.string())->info().camera.model, "test");
+  const fs::path plain = tum / "depth";  // PNGs only: not a frame folder
+  EXPECT_THROW(open_recorded(plain.string()), std::runtime_error);
+  write_pcd((plain / "f.pcd").string(), make_cloud(3, 1, false));
+  EXPECT_EQ(open_recorded(plain.string(), 15.0)->info().fps, 15.0);
+}
+
 TEST(TumDepth, DepthScaleOverride) {
   const fs::path dir = make_tum_folder();
   write_text(
