@@ -54,7 +54,8 @@ render::RenderOptions options_for(View view, const FigureStyle& style, bool scal
   o.view = view;
   o.frame = style.frame;
   const bool two = view == View::back_and_side;
-  o.height_px = style.height_px > 0 ? style.height_px : (two ? 280 : 400);
+  // Default heights: three two-view or error-map figures fit across a 1400 px page.
+  o.height_px = style.height_px > 0 ? style.height_px : (two ? 280 : scale_bar ? 340 : 400);
   const int content = two ? o.height_px * 3 / 2 : o.height_px;
   o.width_px = style.width_px > 0 ? style.width_px
                                   : content + (scale_bar ? o.scale_bar_width_px * 2 + 12 : 0);

@@ -304,12 +304,13 @@ std::string figures_section(const std::vector<Figure>& figures, const ReportOpti
     }
     if (of_kind.empty()) continue;
     s << "<h3>" << escape_html(heading) << "</h3>\n";
-    // Alignment figures: one row per posture and subject with the backends across, as in the
-    // paper's Figure 10; the other kinds in one flowing row.
+    // Alignment figures and error maps: one row per posture and subject with the backends
+    // across, as in the paper's Figure 10; the other kinds in one flowing row.
     std::string row = "\n";  // never a real row name
     for (const Figure* f : of_kind) {
+      const bool rows = kind == "pair" || kind == "error";
       const std::string who =
-          kind == "pair" ? f->info.value("posture", "") + " · " + f->info.value("subject", "") : "";
+          rows ? f->info.value("posture", "") + " · " + f->info.value("subject", "") : "";
       if (who != row) {
         if (row != "\n") s << "</div>\n";
         if (!who.empty()) s << "<h4>" << escape_html(who) << "</h4>\n";

@@ -118,7 +118,8 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
     for (const auto& d : maps) {
       for (float e : d.err_mm) hi = std::max(hi, e);
     }
-    for (const auto& d : maps) {
+    for (auto& d : maps) {
+      d.label.note += " The colour range is shared by the backends of this posture and subject.";
       written.push_back(write_error_figure(figure_path(out_dir, "error", d.label), d.at, d.err_mm,
                                            render::View::back, d.label, style,
                                            ErrorRange{0.0f, std::max(hi, 1e-3f)}));

@@ -161,7 +161,8 @@ TEST(ErrorFigure, RangeFromTheDataAndScaleBar) {
   EXPECT_NE(info.caption.find("2.00 mm"), std::string::npos) << info.caption;
   EXPECT_NE(info.caption.find("6.00 mm"), std::string::npos) << info.caption;
   const render::Image img = render::decode_png(read_file(png));
-  EXPECT_EQ(img.width, 400 + 28 * 2 + 12);  // the bar's column beside the content
+  EXPECT_EQ(img.height, 340);
+  EXPECT_EQ(img.width, 340 + 28 * 2 + 12);  // the bar's column beside the content
   EXPECT_THROW(write_error_figure(png, p, {1.0f}), std::invalid_argument);
   EXPECT_THROW(write_error_figure((dir / "e.jpg").string(), p, e), std::invalid_argument);
 }
