@@ -18,7 +18,7 @@ option(BATHBENCH_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" 
 option(BATHBENCH_WERROR "Treat warnings in bathbench's own code as errors" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search filters features keypoints registration)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters features keypoints registration)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs what bathbench needs from Debian's packages (only what is missing), then configures
+# and builds into build/. Idempotent: a second run installs nothing and rebuilds only changes.
+#   BUILD_DIR=build  BUILD_TYPE=Release (when not set)  JOBS=$(nproc)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(build-essential cmake pkg-config git
+          libpcl-dev libopen3d-dev libeigen3-dev nlohmann-json3-dev
+          libosmesa6-dev libpng-dev libbenchmark-dev libgtest-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+build_dir=${BUILD_DIR:-build}
+jobs=${JOBS:-$(nproc)}
+cmake_args=(-S . -B "$build_dir")
+# Release unless the user chose otherwise (the CMakeLists defaults to Release too).
+[[ -n "${BUILD_TYPE:-}" ]] && cmake_args+=(-DCMAKE_BUILD_TYPE="$BUILD_TYPE")
+cmake "${cmake_args[@]}" >/dev/null
+cmake --build "$build_dir" -j "$jobs"
+echo "setup: built $build_dir/bin/bathbench" >&2
