@@ -79,8 +79,12 @@ class Builder {
 
   std::unique_ptr<SkinnedBody> build() {
     build_bones();
-    build_torso();
-    build_limbs();
+    // Edges of 4 mm on the back; coarser for very large subjects so that the body stays under
+    // about 150k triangles (the camera rasterizes it every frame).
+    build_surface(1.0);
+    constexpr double kTriangleBudget = 148000;
+    if (mesh_.triangles.size() > kTriangleBudget)
+      build_surface(std::sqrt(mesh_.triangles.size() / (kTriangleBudget - 4000)));
     return std::make_unique<SkinnedBody>(bones_, mesh_, labels_, skin_, breathing_);
   }
 
@@ -153,8 +157,18 @@ class Builder {
     w[bone] += amount;
   }
 
+  void build_surface(double edge_scale) {
+    edge_scale_ = edge_scale;
+    mesh_ = Mesh{};
+    labels_.clear();
+    skin_.clear();
+    breathing_.clear();
+    build_torso();
+    build_limbs();
+  }
+
   void build_torso() {
-    const TorsoGrid grid = torso_grid(l_);
+    const TorsoGrid grid = torso_grid(l_, 0.004 * edge_scale_);
     const int base = static_cast<int>(mesh_.vertices.size());
     for (const Vector3d& p : grid.vertices) mesh_.vertices.push_back(p.cast<float>());
     for (const Eigen::Vector3i& t : grid.triangles)
@@ -223,10 +237,11 @@ class Builder {
     }
   }
 
-  void add_part(const TubeSpec& spec,
+  void add_part(TubeSpec spec,
                 const std::function<std::vector<double>(const Vector3d&, double)>& weights) {
     const std::size_t first = mesh_.vertices.size();
     const std::size_t first_tri = mesh_.triangles.size();
+    spec.edge_m *= edge_scale_;
     const std::vector<double> axial = add_tube(mesh_, spec);
     for (std::size_t i = 0; i < axial.size(); ++i) {
       skin_.push_back(top_influences(weights(mesh_.vertices[first + i].cast<double>(), axial[i])));
@@ -291,6 +306,7 @@ class Builder {
   std::vector<int32_t> labels_;
   std::vector<SkinInfluence> skin_;
   std::vector<Eigen::Vector3f> breathing_;
+  double edge_scale_ = 1.0;
 };
 
 }  // namespace

@@ -130,7 +130,7 @@ ProceduralLayout::ProceduralLayout(const Anthropometry& anthro)
   head.u_hint = X;
   head.r0 = head.r1 = Eigen::Vector2d(0.5 * a.head_breadth, 0.5 * a.head_length);
   head.cap0 = head.cap1 = 0.066 * H;
-  head.edge_m = 0.008;
+  head.edge_m = 0.010;
 
   // Right arm: hanging, 3 deg abducted and 4 deg flexed; elbow flexed 70 deg, the forearm
   // turned 12 deg toward the midline so that the hand rests near the thigh.
@@ -146,7 +146,7 @@ ProceduralLayout::ProceduralLayout(const Anthropometry& anthro)
   upper_arm_r.r1 = Eigen::Vector2d::Constant(0.80 * upper_arm_radius);
   upper_arm_r.cap0 = 1.15 * upper_arm_radius;
   upper_arm_r.cap1 = 0.80 * upper_arm_radius;
-  upper_arm_r.edge_m = 0.008;
+  upper_arm_r.edge_m = 0.010;
   const double r_fa = a.forearm_circumference / (2 * M_PI);
   forearm_r.p0 = elbow;
   forearm_r.p1 = elbow + (a.forearm + 0.6 * a.hand) * d_fa;
@@ -155,7 +155,7 @@ ProceduralLayout::ProceduralLayout(const Anthropometry& anthro)
   forearm_r.r1 = Eigen::Vector2d(0.65 * r_fa, 0.35 * r_fa);
   forearm_r.cap0 = r_fa;
   forearm_r.cap1 = 0.3 * a.hand;
-  forearm_r.edge_m = 0.008;
+  forearm_r.edge_m = 0.010;
 
   // Right leg: thigh along the seat toward -Z, shank down, foot forward.
   const double r_th = a.thigh_circumference / (2 * M_PI);
@@ -170,7 +170,7 @@ ProceduralLayout::ProceduralLayout(const Anthropometry& anthro)
   thigh_r.r1 = Eigen::Vector2d::Constant(r_kn);
   thigh_r.cap0 = 0.8 * r_th;
   thigh_r.cap1 = r_kn;
-  thigh_r.edge_m = 0.012;
+  thigh_r.edge_m = 0.014;
   const double floor_y = -a.popliteal_height;
   const Eigen::Vector3d ankle_r(knee_r.x(), floor_y + 0.045 * H, knee_r.z() + 0.01);
   shank_r.p0 = knee_r;
@@ -180,7 +180,7 @@ ProceduralLayout::ProceduralLayout(const Anthropometry& anthro)
   shank_r.r1 = Eigen::Vector2d::Constant(0.021 * H);
   shank_r.cap0 = r_kn;
   shank_r.cap1 = 0.021 * H;
-  shank_r.edge_m = 0.012;
+  shank_r.edge_m = 0.015;
   foot_r.p0 = Eigen::Vector3d(ankle_r.x(), floor_y + 0.022 * H, ankle_r.z() + 0.01);
   foot_r.p1 = Eigen::Vector3d(ankle_r.x(), floor_y + 0.018 * H, ankle_r.z() - 0.11 * H);
   foot_r.u_hint = X;
@@ -188,7 +188,7 @@ ProceduralLayout::ProceduralLayout(const Anthropometry& anthro)
   foot_r.r1 = Eigen::Vector2d(0.028 * H, 0.014 * H);
   foot_r.cap0 = 0.022 * H;
   foot_r.cap1 = 0.025 * H;
-  foot_r.edge_m = 0.012;
+  foot_r.edge_m = 0.015;
 }
 
 Eigen::Vector3d ProceduralLayout::spine_point(double y) const {

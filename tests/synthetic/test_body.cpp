@@ -216,6 +216,29 @@ TEST_F(ProceduralBody, MeshIsCleanClosedAndModerate) {
   }
 }
 
+// Extreme but valid subjects still give a clean closed mesh with a back label.
+TEST(ProceduralBodyRange, ExtremeSubjectsStayClean) {
+  for (const Subject& subject :
+       {Subject{"small", 1.45, 38.0, "female"}, Subject{"heavy", 1.65, 110.0, "female"},
+        Subject{"tall", 2.00, 95.0, "male"}}) {
+    const auto body = make_procedural_body(subject);
+    const BodySurface& s = body->rest();
+    for (const auto& v : s.mesh.vertices) ASSERT_TRUE(v.allFinite()) << subject.name;
+    std::map<std::pair<int, int>, int> directed;
+    for (const auto& t : s.mesh.triangles)
+      for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+    int bad = 0;
+    for (const auto& [e, n] : directed)
+      if (n != 1 || directed.count({e.second, e.first}) == 0) ++bad;
+    EXPECT_EQ(bad, 0) << subject.name;
+    EXPECT_LE(s.mesh.triangles.size(), 150000u) << subject.name;
+    std::cout << "[ measure  ] " << subject.name << ": " << s.mesh.triangles.size()
+              << " triangles\n";
+    const test::Extent e = extent(s.mesh, vertices_with_label(s, kLabelBack));
+    EXPECT_NEAR(e.size().y(), (0.396 - 0.075) * subject.stature_m, 0.03) << subject.name;
+  }
+}
+
 TEST_F(ProceduralBody, BackLabelSizeAndResolution) {
   for (const Body* b : {s1_, s2_}) {
     const BodySurface& s = b->rest();
