@@ -172,23 +172,32 @@ json write_demo_report(const std::string& out_dir, const DemoOptions& o) {
                   {"runtime_s", nullptr},
                   {"rmse_mm", nullptr}});
 
-  // Figure 5 and Figure 13 analogues on subject s1's back.
-  RegionFigureInput regions;
-  const float waist = 0.05f;
-  for (const auto& p : body.back) {
-    const bool upper = p.y() < waist, left = p.x() < 0.0f;  // camera y down; person's left = −x
-    (upper ? (left ? regions.upper_left : regions.upper_right)
-           : (left ? regions.lower_left : regions.lower_right))
-        .push_back(p);
+  // Figure 5 analogue as the pipeline would give it: chair frame (Y up), a quadrant per point.
+  Eigen::Isometry3f T_chair_camera = Eigen::Isometry3f::Identity();
+  T_chair_camera.linear() = Eigen::Vector3f(1.f, -1.f, -1.f).asDiagonal();
+  T_chair_camera.translation() = Eigen::Vector3f(0.0f, 0.3f, 1.25f);
+  Points chair;
+  std::vector<std::int8_t> quadrant;
+  const float waist_chair = 0.3f - 0.05f;  // camera y = 0.05
+  for (std::size_t k = 0; k < body.body.size(); ++k) {
+    const Eigen::Vector3f p = T_chair_camera * body.body[k];
+    chair.push_back(p);
+    const bool is_back = k < body.back.size();
+    quadrant.push_back(
+        is_back ? static_cast<std::int8_t>((p.x() >= 0.0f ? 1 : 0) | (p.y() < waist_chair ? 2 : 0))
+                : std::int8_t{-1});
   }
-  regions.other.assign(body.body.begin() + static_cast<long>(body.back.size()), body.body.end());
-  regions.spine_line = {back_point(0.0f, 0.26f), back_point(0.0f, -0.28f)};
-  for (int k = 0; k <= 20; ++k)
-    regions.waist_line.push_back(back_point(-0.19f + 0.019f * k, waist));
-  regions.key_points = {back_point(-0.18f, 0.24f), back_point(0.18f, 0.24f),
-                        back_point(-0.17f, -0.26f), back_point(0.17f, -0.26f)};
+  RegionFigureInput regions =
+      regions_from_quadrants(chair, quadrant, 0.0, waist_chair, 0.3 - 0.26, 0.3 + 0.28);
+  for (const auto& [x, y] : std::vector<std::pair<float, float>>{
+           {-0.18f, 0.24f}, {0.18f, 0.24f}, {-0.17f, -0.26f}, {0.17f, -0.26f}}) {
+    regions.key_points.push_back(T_chair_camera * back_point(x, y));
+  }
+  FigureStyle chair_style;
+  chair_style.frame = render::DataFrame::chair;
   write_regions_figure(figure_path(out_dir, "regions", {"sit_up", "s1", "", ""}), regions,
-                       render::View::back, {"sit_up", "s1", "", "Synthetic demo data."});
+                       render::View::back, {"sit_up", "s1", "", "Synthetic demo data."},
+                       chair_style);
   const Points preset = bow_path();
   write_path_figure(figure_path(out_dir, "path", {"twist", "s1", "paper", ""}),
                     moved_all(body.back, "twist"), preset, moved_all(preset, "twist"),

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "datasets/io/atomic_file.hpp"
 #include "reports/render/colormap.hpp"
@@ -164,6 +166,63 @@ FigureInfo write_back_figure(const std::string& png_path, const Points& body, co
       label);
   return finish(png_path, scene, options_for(view, style, false), info, label,
                 {{"n_body", body.size()}, {"n_back", back.size()}});
+}
+
+RegionFigureInput regions_from_quadrants(const Points& points, const std::vector<std::int8_t>& q,
+                                         double x_centre, double y_waist, double y_hip,
+                                         double y_shoulder) {
+  if (q.size() != points.size()) {
+    throw std::invalid_argument("regions_from_quadrants: " + std::to_string(q.size()) +
+                                " quadrants for " + std::to_string(points.size()) + " points");
+  }
+  RegionFigureInput r;
+  Points back;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    switch (q[k]) {
+      case 0:
+        r.upper_left.push_back(points[k]);
+        break;
+      case 1:
+        r.upper_right.push_back(points[k]);
+        break;
+      case 2:
+        r.lower_left.push_back(points[k]);
+        break;
+      case 3:
+        r.lower_right.push_back(points[k]);
+        break;
+      default:
+        r.other.push_back(points[k]);
+        continue;
+    }
+    back.push_back(points[k]);
+  }
+  if (back.empty()) return r;
+  // A point of a line at (x, y) gets the Z of the back point nearest in (x, y): on the skin.
+  const auto on_skin = [&](float x, float y) {
+    float best = std::numeric_limits<float>::infinity(), z = back.front().z();
+    for (const auto& p : back) {
+      const float d = (p.x() - x) * (p.x() - x) + (p.y() - y) * (p.y() - y);
+      if (d < best) best = d, z = p.z();
+    }
+    return Eigen::Vector3f(x, y, z);
+  };
+  float x_lo = std::numeric_limits<float>::infinity(), x_hi = -x_lo;
+  for (const auto& p : back) {
+    if (std::abs(p.y() - y_waist) < 0.02)
+      x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x());
+  }
+  constexpr int kSteps = 40;
+  for (int i = 0; i <= kSteps; ++i) {
+    const double t = static_cast<double>(i) / kSteps;
+    r.spine_line.push_back(on_skin(static_cast<float>(x_centre),
+                                   static_cast<float>(y_hip + t * (y_shoulder - y_hip))));
+    if (x_hi > x_lo) {
+      r.waist_line.push_back(
+          on_skin(static_cast<float>(x_lo + t * (x_hi - x_lo)), static_cast<float>(y_waist)));
+    }
+  }
+  return r;
 }
 
 FigureInfo write_regions_figure(const std::string& png_path, const RegionFigureInput& r, View view,

@@ -5,6 +5,7 @@
 // every colour means, and the labels, which write_report_html() collects from DIR/images/.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,15 @@ struct RegionFigureInput {
   Points key_points;  ///< optional: hip and shoulder points (Section 3.1)
   Points other;       ///< optional: body points outside the back
 };
+/// The pipeline's region division as figure input, in the chair frame (Y up): quadrant per point
+/// as algorithms/pipeline/regions.hpp numbers it (bit 0 right, bit 1 lower, −1 not back). The
+/// spine line runs at x_centre from y_hip to y_shoulder and the waist line at y_waist across the
+/// back, each laid on the skin (the depth of the nearest back points). Key points: leave empty
+/// or fill in afterwards.
+RegionFigureInput regions_from_quadrants(const Points& points_chair,
+                                         const std::vector<std::int8_t>& quadrant, double x_centre,
+                                         double y_waist, double y_hip, double y_shoulder);
+
 FigureInfo write_regions_figure(const std::string& png_path, const RegionFigureInput& regions,
                                 render::View view = render::View::back,
                                 const FigureLabel& label = {}, const FigureStyle& style = {});

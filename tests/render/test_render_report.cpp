@@ -243,6 +243,37 @@ TEST(RunReport, OneFigurePerCellFromTheMedianRepeatAndFramesFetchedOnce) {
   EXPECT_THROW(transform_from_json(nlohmann::json::array({1, 2, 3})), std::invalid_argument);
 }
 
+TEST(RegionsFigure, QuadrantsAndLinesOnTheSkin) {
+  // Chair frame: a sheet facing +Z at Z = 0.1 − 0.5 x², the spine at x = 0, the waist at y = 0.3.
+  Points p;
+  std::vector<std::int8_t> q;
+  for (int i = 0; i <= 40; ++i) {
+    for (int j = 0; j <= 50; ++j) {
+      const float x = -0.2f + 0.01f * i, y = 0.05f + 0.01f * j;
+      p.emplace_back(x, y, 0.1f - 0.5f * x * x);
+      q.push_back(static_cast<std::int8_t>((x >= 0.0f ? 1 : 0) | (y < 0.3f ? 2 : 0)));
+    }
+  }
+  p.emplace_back(0.0f, 0.7f, 0.1f);  // a head point, not back
+  q.push_back(-1);
+  const RegionFigureInput r = regions_from_quadrants(p, q, 0.0, 0.3, 0.05, 0.55);
+  EXPECT_EQ(r.other.size(), 1u);
+  EXPECT_EQ(r.upper_left.size() + r.upper_right.size() + r.lower_left.size() + r.lower_right.size(),
+            p.size() - 1);
+  for (const auto& x : r.upper_left) EXPECT_TRUE(x.x() < 0.0f && x.y() >= 0.3f);
+  for (const auto& x : r.lower_right) EXPECT_TRUE(x.x() >= 0.0f && x.y() < 0.3f);
+  ASSERT_EQ(r.spine_line.size(), 41u);
+  EXPECT_NEAR(r.spine_line.front().y(), 0.05f, 1e-6f);
+  EXPECT_NEAR(r.spine_line.back().y(), 0.55f, 1e-6f);
+  for (const auto& x : r.spine_line) EXPECT_NEAR(x.z(), 0.1f, 1e-6f);  // on the skin at x = 0
+  ASSERT_EQ(r.waist_line.size(), 41u);
+  EXPECT_NEAR(r.waist_line.front().x(), -0.2f, 1e-6f);
+  EXPECT_NEAR(r.waist_line.back().x(), 0.2f, 1e-6f);
+  // The nearest grid point is at most 5 mm away in x: z within 0.5 · (0.2² − 0.195²) of the skin.
+  for (const auto& x : r.waist_line) EXPECT_NEAR(x.z(), 0.1f - 0.5f * x.x() * x.x(), 1.1e-3f);
+  EXPECT_THROW(regions_from_quadrants(p, {0}, 0, 0, 0, 0), std::invalid_argument);
+}
+
 TEST(Markdown, PipeTablesHeadingsAndEscaping) {
   const std::string html = markdown_to_html(
       "# Table 1\n\nRuntime [s] <median>\n\n| posture | paper |\n|---|---:|\n| tilt | 0.49 |\n"

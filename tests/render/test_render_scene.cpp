@@ -3,6 +3,7 @@
 // colours where the content is and nowhere else, and byte-identical PNGs over two renders.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "reports/render/colormap.hpp"
@@ -143,6 +144,29 @@ TEST(RenderScene, SideViewLooksFromThePersonsRight) {
   const Image img = render(s, o);
   EXPECT_EQ(img.at(red.x, red.y), kRed);
   EXPECT_EQ(img.at(blue.x, blue.y), kBlue);
+}
+
+TEST(RenderScene, ChairAndCameraFrameViewsAgree) {
+  // A camera looking horizontally at the back: chair = (x, −y, −z) + an offset. The same scene
+  // given in either frame must give the same pixels in both views.
+  Eigen::Isometry3f T_chair_camera = Eigen::Isometry3f::Identity();
+  T_chair_camera.linear() = Eigen::Vector3f(1.f, -1.f, -1.f).asDiagonal();
+  T_chair_camera.translation() = Eigen::Vector3f(0.05f, 0.4f, 1.2f);
+  Scene cam = known_scene();
+  cam.layers.push_back({{{0.f, 0.1f, 0.8f}}, kBlack, {}, 7.0f, false});  // nearer the camera
+  Scene chair = cam;
+  for (auto& l : chair.layers) {
+    for (auto& p : l.points) p = T_chair_camera * p;
+  }
+  for (auto& l : chair.lines) {
+    for (auto& p : l.points) p = T_chair_camera * p;
+  }
+  for (View v : {View::back, View::side, View::back_and_side}) {
+    RenderOptions a = options(), b = options();
+    a.view = b.view = v;
+    b.frame = DataFrame::chair;
+    EXPECT_EQ(render(cam, a).rgb, render(chair, b).rgb) << to_string(v);
+  }
 }
 
 TEST(RenderScene, ScaleBarRunsFromLowAtTheBottomToHighAtTheTop) {
