@@ -10,6 +10,7 @@ int cmd_merge(const Args& args);
 int cmd_generate(const Args& args);
 int cmd_inspect(const Args& args);
 int cmd_plan(const Args& args);
+int cmd_compare(const Args& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -22,6 +23,7 @@ const std::vector<Command>& commands() {
       {"inspect", "summary of a sequence folder: frames, points, labels, ground truth",
        cmd_inspect},
       {"plan", "the scene-to-path pipeline over a sequence: paths and their errors", cmd_plan},
+      {"compare", "the regression gate: a current results.json against a baseline", cmd_compare},
   };
   return table;
 }
