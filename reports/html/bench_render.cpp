@@ -30,13 +30,24 @@ Eigen::Isometry3d motion() {
   return T;
 }
 
-bathbench::render::Scene pair_scene(int n) {
+bathbench::render::Scene pair_scene(int n, float size = 2.0f) {
   bathbench::render::Scene s;
-  s.layers.push_back({sheet(n, 1), {30, 60, 230}, {}, 2.0f, false});
-  s.layers.push_back({sheet(n, 2), {220, 30, 30}, {}, 2.0f, false});
-  s.layers.push_back({sheet(n, 3), {0, 170, 0}, {}, 2.0f, false});
+  s.layers.push_back({sheet(n, 1), {30, 60, 230}, {}, size, false});
+  s.layers.push_back({sheet(n, 2), {220, 30, 30}, {}, size, false});
+  s.layers.push_back({sheet(n, 3), {0, 170, 0}, {}, size, false});
   return s;
 }
+
+void BM_RenderPointSize(benchmark::State& state) {
+  const auto scene = pair_scene(20000, static_cast<float>(state.range(0)));
+  bathbench::render::RenderOptions o;
+  o.width_px = 420;
+  o.height_px = 280;
+  o.view = bathbench::render::View::back_and_side;
+  for (auto _ : state) benchmark::DoNotOptimize(bathbench::render::render(scene, o));
+  state.SetLabel("3 clouds x 20000 points, point size [px]");
+}
+BENCHMARK(BM_RenderPointSize)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 
 void BM_Render(benchmark::State& state) {
   const auto scene = pair_scene(static_cast<int>(state.range(0)));

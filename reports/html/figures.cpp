@@ -64,8 +64,19 @@ render::RenderOptions options_for(View view, const FigureStyle& style, bool scal
   return o;
 }
 
-PointLayer layer(const Points& p, Rgb c, float size) {
-  return {p, c, {}, size, false};
+// Every k-th point so that at most `max_points` are drawn: above that the image no longer changes
+// much and the software rasteriser's time grows with the count. Deterministic.
+template <typename T>
+std::vector<T> thin(const std::vector<T>& v, int max_points) {
+  if (max_points <= 0 || v.size() <= static_cast<std::size_t>(max_points)) return v;
+  const std::size_t step = (v.size() + max_points - 1) / static_cast<std::size_t>(max_points);
+  std::vector<T> out;
+  for (std::size_t k = 0; k < v.size(); k += step) out.push_back(v[k]);
+  return out;
+}
+
+PointLayer layer(const Points& p, Rgb c, const FigureStyle& style) {
+  return {thin(p, style.max_points_per_layer), c, {}, style.point_size_px, false};
 }
 
 Points transformed(const Points& p, const Eigen::Isometry3d& T) {
@@ -132,13 +143,12 @@ std::string figure_path(const std::string& out_dir, const std::string& kind,
 FigureInfo write_pair_figure(const std::string& png_path, const Points& source,
                              const Points& target, const Eigen::Isometry3d& T_target_source,
                              View view, const FigureLabel& label, const FigureStyle& style) {
-  const float s = style.point_size_px;
   Scene scene;
   // The depth test decides what is in front; on exact ties the earlier layer wins, so a perfect
   // alignment shows blue where the target is.
-  scene.layers.push_back(layer(transformed(source, T_target_source), kBlue, s));
-  scene.layers.push_back(layer(target, kRed, s));
-  scene.layers.push_back(layer(source, kGreen, s));
+  scene.layers.push_back(layer(transformed(source, T_target_source), kBlue, style));
+  scene.layers.push_back(layer(target, kRed, style));
+  scene.layers.push_back(layer(source, kGreen, style));
   FigureInfo info;
   info.kind = "pair";
   info.title = "Alignment: " + who(label);
@@ -156,8 +166,8 @@ FigureInfo write_back_figure(const std::string& png_path, const Points& body, co
   Scene scene;
   // The back is usually a subset of the body at the same coordinates: drawn first, it wins the
   // depth ties (GL_LESS), so it shows blue.
-  scene.layers.push_back(layer(back, kBlue, style.point_size_px));
-  scene.layers.push_back(layer(body, kBlack, style.point_size_px));
+  scene.layers.push_back(layer(back, kBlue, style));
+  scene.layers.push_back(layer(body, kBlack, style));
   FigureInfo info;
   info.kind = "back";
   info.title = "Back recognition: " + who(label);
@@ -229,11 +239,11 @@ FigureInfo write_regions_figure(const std::string& png_path, const RegionFigureI
                                 const FigureLabel& label, const FigureStyle& style) {
   const float s = style.point_size_px;
   Scene scene;
-  scene.layers.push_back(layer(r.upper_left, kUpperLeft, s));
-  scene.layers.push_back(layer(r.upper_right, kUpperRight, s));
-  scene.layers.push_back(layer(r.lower_left, kLowerLeft, s));
-  scene.layers.push_back(layer(r.lower_right, kLowerRight, s));
-  scene.layers.push_back(layer(r.other, kLightGrey, s));
+  scene.layers.push_back(layer(r.upper_left, kUpperLeft, style));
+  scene.layers.push_back(layer(r.upper_right, kUpperRight, style));
+  scene.layers.push_back(layer(r.lower_left, kLowerLeft, style));
+  scene.layers.push_back(layer(r.lower_right, kLowerRight, style));
+  scene.layers.push_back(layer(r.other, kLightGrey, style));
   scene.lines.push_back({r.spine_line, kBlack, 3.0f, true});
   scene.lines.push_back({r.waist_line, kWaist, 3.0f, true});
   // Key points as big black squares that nothing hides.
@@ -259,7 +269,7 @@ FigureInfo write_path_figure(const std::string& png_path, const Points& back,
                              const Points& preset_path, const Points& dynamic_path, View view,
                              const FigureLabel& label, const FigureStyle& style) {
   Scene scene;
-  scene.layers.push_back(layer(back, kGrey, style.point_size_px));
+  scene.layers.push_back(layer(back, kGrey, style));
   // Paths on top of the skin they lie on, as lines with their points marked.
   // The preset path wider and under the dynamic one: where they coincide it shows as a black
   // border around the red.
@@ -298,8 +308,11 @@ FigureInfo write_error_figure(const std::string& png_path, const Points& points,
   }
   const double n = static_cast<double>(std::max<std::size_t>(errors_mm.size(), 1));
   Scene scene;
-  scene.layers.push_back(
-      {points, {}, render::colorize(errors_mm, lo, hi), style.point_size_px, false});
+  scene.layers.push_back({thin(points, style.max_points_per_layer),
+                          {},
+                          thin(render::colorize(errors_mm, lo, hi), style.max_points_per_layer),
+                          style.point_size_px,
+                          false});
   scene.has_scale_bar = true;
   scene.scale_bar.colors = render::viridis_ramp(128);
   FigureInfo info;

@@ -27,7 +27,8 @@ struct FigureStyle {
   render::DataFrame frame = render::DataFrame::camera;  ///< frame of every point passed in
   int width_px = 0;   ///< [px] 0: from the height (1.5 × for two views) plus the scale bar
   int height_px = 0;  ///< [px] 0: 280 for two views (three fit a row), 400 for one
-  float point_size_px = 2.0f;  ///< [px]
+  float point_size_px = 2.0f;        ///< [px]
+  int max_points_per_layer = 30000;  ///< more are thinned to every k-th point (0: draw all)
 };
 
 /// What was written, as the sidecar holds it.
