@@ -20,6 +20,8 @@ option(BATHBENCH_WERROR "Treat warnings in bathbench's own code as errors" OFF)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters features keypoints registration)
 find_package(nlohmann_json 3 REQUIRED)
+# Open3D variants (issue 8); found here so that its imported target is visible in every folder.
+find_package(Open3D REQUIRED)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
