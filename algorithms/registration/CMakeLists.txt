@@ -7,3 +7,15 @@ target_include_directories(bathbench_registration PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bathbench_registration PUBLIC Eigen3::Eigen PRIVATE bathbench_pcl bathbench_warnings)
 # GCC 12 reports -Warray-bounds false positives inside Eigen's SSE loads inlined from PCL.
 set_source_files_properties(pcl_stages.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+
+# Variants (issue 8): fast_track, its helpers and regional are Eigen only; PCL and Open3D stay in
+# their backend files (Open3D linked PRIVATE, its headers only in o3d_*.cpp).
+# Open3D is found in the top-level CMakeLists.txt, so its imported target is visible everywhere.
+find_package(OpenMP REQUIRED)
+target_sources(bathbench_registration PRIVATE
+  fast_track_map.cpp fast_track_icp.cpp fast_track.cpp regional.cpp
+  pcl_p2plane.cpp pcl_gicp.cpp pcl_ndt.cpp
+  o3d_ransac_icp.cpp o3d_fgr_icp.cpp o3d_p2plane.cpp)
+target_link_libraries(bathbench_registration PRIVATE Open3D::Open3D OpenMP::OpenMP_CXX)
+set_source_files_properties(pcl_p2plane.cpp pcl_gicp.cpp pcl_ndt.cpp
+                            PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
