@@ -1,0 +1,365 @@
+#include "bench/gate/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace bathbench::gate {
+namespace {
+
+using nlohmann::json;
+using Value = std::optional<double>;
+
+constexpr std::size_t kListedMissing = 12;  // cells named in a "missing" message
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+std::string signed_fixed(double value, int decimals) {
+  return (value >= 0 ? "+" : "") + fixed(value, decimals);
+}
+
+std::string value_text(const Value& v, int decimals) {
+  return v ? fixed(*v, decimals) : "n/a";
+}
+
+Value median(std::vector<double> values) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+bool is_ok(const json& run) {
+  return run.value("status", "") == "ok";
+}
+
+Value number(const json& run, const char* key) {
+  const auto it = run.find(key);
+  if (it == run.end() || !it->is_number()) return std::nullopt;
+  const double v = it->get<double>();
+  return std::isfinite(v) ? Value(v) : std::nullopt;
+}
+
+// Median over the cell's successful repeats of a field (or of a function of the run).
+template <typename F>
+Value median_of(const Cell& cell, F field) {
+  std::vector<double> values;
+  for (const json& run : cell.runs) {
+    if (!is_ok(run)) continue;
+    if (const Value v = field(run)) values.push_back(*v);
+  }
+  return median(values);
+}
+
+Value median_field(const Cell& cell, const char* key) {
+  return median_of(cell, [key](const json& run) { return number(run, key); });
+}
+
+Value floor_gap(const json& run) {
+  const Value rmse = number(run, "rmse_mm"), floor = number(run, "floor_rmse_mm");
+  return rmse && floor ? Value(*rmse - *floor) : std::nullopt;
+}
+
+// RMSE-like figures [mm]: a regression when the growth exceeds both tolerances.
+MetricRow accuracy_row(const std::string& metric, const Value& b, const Value& c,
+                       const Tolerances& tol) {
+  MetricRow row{metric, b, c, value_text(b, 3), value_text(c, 3), "", Verdict::kPass, ""};
+  if (!b && !c) return row;
+  if (b && !c) {
+    row.verdict = Verdict::kRegressed;
+    row.change = "lost";
+    row.note = "no value now (no successful repeat, or the metric is gone)";
+    return row;
+  }
+  if (!b) {
+    row.verdict = Verdict::kInfo;
+    row.change = "new";
+    return row;
+  }
+  const double d = *c - *b;
+  row.change = signed_fixed(d, 3) + " mm";
+  if (*b > 0) row.change += " (" + signed_fixed(100.0 * d / *b, 1) + "%)";
+  const auto beyond = [&](double growth) {
+    return growth > tol.rmse_abs_mm && growth > tol.rmse_rel * std::abs(*b);
+  };
+  if (beyond(d)) {
+    row.verdict = Verdict::kRegressed;
+    row.note = "grew by more than " + fixed(tol.rmse_abs_mm, 2) + " mm and " +
+               fixed(100.0 * tol.rmse_rel, 0) + "%";
+  } else if (beyond(-d)) {
+    row.verdict = Verdict::kImproved;
+  }
+  return row;
+}
+
+MetricRow info_row(const std::string& metric, const Value& b, const Value& c, int decimals,
+                   const std::string& unit) {
+  MetricRow row{metric,         b, c, value_text(b, decimals), value_text(c, decimals), "",
+                Verdict::kInfo, ""};
+  if (b && c) row.change = signed_fixed(*c - *b, decimals) + unit;
+  return row;
+}
+
+// A time or a time ratio: a regression when current / baseline exceeds 1 + speed_rel.
+MetricRow speed_row(const std::string& metric, const Value& b, const Value& c, int decimals,
+                    const Tolerances& tol) {
+  MetricRow row{metric,         b, c, value_text(b, decimals), value_text(c, decimals), "",
+                Verdict::kPass, ""};
+  if (!b || !c || *b <= 0) {
+    row.verdict = Verdict::kInfo;
+    row.note = "no successful repeat on one side (see status)";
+    return row;
+  }
+  const double factor = *c / *b;
+  row.change = "x" + fixed(factor, 3) + " (" + signed_fixed(100.0 * (factor - 1.0), 1) + "%)";
+  if (factor > 1.0 + tol.speed_rel) {
+    row.verdict = Verdict::kRegressed;
+    row.note = "slower by more than " + fixed(100.0 * tol.speed_rel, 0) + "%";
+  } else if (factor < 1.0 / (1.0 + tol.speed_rel)) {
+    row.verdict = Verdict::kImproved;
+  }
+  return row;
+}
+
+std::string status_summary(const Cell& cell) {
+  std::map<std::string, int> counts;
+  for (const json& run : cell.runs) ++counts[run.value("status", "")];
+  if (counts.size() == 1) return counts.begin()->first;
+  std::string text;
+  for (const auto& [status, n] : counts) {
+    text += (text.empty() ? "" : "; ") + status + " " + std::to_string(n) + "/" +
+            std::to_string(cell.runs.size());
+  }
+  return text;
+}
+
+// A repeat that was ok and now is not is always a regression.
+MetricRow status_row(const Cell& b, const Cell& c) {
+  MetricRow row{"status",          std::nullopt, std::nullopt,   status_summary(b),
+                status_summary(c), "",           Verdict::kPass, ""};
+  std::map<int, const json*> current;
+  for (const json& run : c.runs) current[run.at("repeat").get<int>()] = &run;
+  for (const json& run : b.runs) {
+    const auto it = current.find(run.at("repeat").get<int>());
+    if (it == current.end() || !is_ok(run) || is_ok(*it->second)) continue;
+    row.verdict = Verdict::kRegressed;
+    row.change = "ok -> failed";
+    row.note = "repeat " + std::to_string(it->first) + ": " + it->second->value("status", "");
+    return row;
+  }
+  if (row.baseline_text != row.current_text) row.change = "changed";
+  return row;
+}
+
+MetricRow success_row(const Cell& b, const Cell& c) {
+  const auto count = [](const Cell& cell) {
+    return static_cast<int>(std::count_if(cell.runs.begin(), cell.runs.end(), is_ok));
+  };
+  const int nb = count(b), nc = count(c);
+  const double rb = double(nb) / double(b.runs.size()), rc = double(nc) / double(c.runs.size());
+  MetricRow row{"success_rate",
+                rb,
+                rc,
+                std::to_string(nb) + "/" + std::to_string(b.runs.size()),
+                std::to_string(nc) + "/" + std::to_string(c.runs.size()),
+                signed_fixed(100.0 * (rc - rb), 0) + " pp",
+                Verdict::kPass,
+                ""};
+  if (rc < rb - 1e-12) {
+    row.verdict = Verdict::kRegressed;
+    row.note = "fewer successful repeats";
+  } else if (rc > rb + 1e-12) {
+    row.verdict = Verdict::kImproved;
+  }
+  return row;
+}
+
+// Suites are the same when their names and their content match, except what may differ between
+// a baseline and a current run of the same suite: the text, the repeat counts and the variants
+// (whose cells are matched one by one).
+void check_same_suite(const json& b, const json& c, const std::string& bf, const std::string& cf) {
+  const json& bs = b.at("meta").value("suite", json::object());
+  const json& cs = c.at("meta").value("suite", json::object());
+  const std::string bn = bs.value("name", ""), cn = cs.value("name", "");
+  if (bn != cn) {
+    throw std::invalid_argument("different suites: " + bf + " ran '" + bn + "', " + cf + " ran '" +
+                                cn + "'");
+  }
+  static const std::set<std::string> free_keys = {"description", "repeats", "warmup", "variants"};
+  const json bc = bs.value("content", json::object()), cc = cs.value("content", json::object());
+  std::set<std::string> keys;
+  for (const json* content : {&bc, &cc}) {
+    if (!content->is_object()) continue;
+    for (const auto& item : content->items()) keys.insert(item.key());
+  }
+  std::string differing;
+  for (const auto& key : keys) {
+    if (free_keys.count(key)) continue;
+    if (bc.value(key, json()) != cc.value(key, json())) differing += " " + key;
+  }
+  if (!differing.empty()) {
+    throw std::invalid_argument("different suites: '" + bn + "' differs between " + bf + " and " +
+                                cf + " in:" + differing + " (refresh the baseline)");
+  }
+  const json bt = b.at("meta").value("threads", json()), ct = c.at("meta").value("threads", json());
+  if (bt != ct) {
+    throw std::invalid_argument("different thread counts: " + bf + " ran " + bt.dump() + ", " + cf +
+                                " ran " + ct.dump() + " (times are not comparable)");
+  }
+}
+
+std::string list_cells(const std::vector<std::string>& texts) {
+  std::string out;
+  for (std::size_t i = 0; i < texts.size() && i < kListedMissing; ++i) out += "\n  " + texts[i];
+  if (texts.size() > kListedMissing) {
+    out += "\n  ... and " + std::to_string(texts.size() - kListedMissing) + " more";
+  }
+  return out;
+}
+
+using CellMap = std::map<CellKey, const Cell*>;
+
+CellMap index_cells(const std::vector<Cell>& cells) {
+  CellMap map;
+  for (const Cell& cell : cells) map[cell.key] = &cell;
+  return map;
+}
+
+void check_same_cells(const CellMap& b, const CellMap& c, const std::string& bf,
+                      const std::string& cf) {
+  std::vector<std::string> only_b, only_c;
+  for (const auto& [key, cell] : b) {
+    if (!c.count(key)) only_b.push_back(key.text());
+  }
+  for (const auto& [key, cell] : c) {
+    if (!b.count(key)) only_c.push_back(key.text());
+  }
+  if (only_b.empty() && only_c.empty()) return;
+  std::string message = "runs missing on one side (variant | scenario/subject/posture | protocol)";
+  if (!only_b.empty()) message += "\n in " + bf + " but not in " + cf + ":" + list_cells(only_b);
+  if (!only_c.empty()) message += "\n in " + cf + " but not in " + bf + ":" + list_cells(only_c);
+  throw std::invalid_argument(message);
+}
+
+// The reference's median runtime on the same sequence and protocol, in the same file.
+Value reference_runtime(const CellMap& cells, const CellKey& key, const std::string& reference) {
+  CellKey ref = key;
+  ref.variant = reference;
+  const auto it = cells.find(ref);
+  return it == cells.end() ? std::nullopt : median_field(*it->second, "runtime_s");
+}
+
+bool has_variant(const std::vector<Cell>& cells, const std::string& variant) {
+  return std::any_of(cells.begin(), cells.end(),
+                     [&](const Cell& cell) { return cell.key.variant == variant; });
+}
+
+Value ratio(const Value& runtime, const Value& reference) {
+  if (!runtime || !reference || *reference <= 0) return std::nullopt;
+  return *runtime / *reference;
+}
+
+}  // namespace
+
+const char* verdict_name(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kPass:
+      return "ok";
+    case Verdict::kRegressed:
+      return "REGRESSED";
+    case Verdict::kImproved:
+      return "improved";
+    case Verdict::kInfo:
+      return "info";
+  }
+  return "?";
+}
+
+bool CellComparison::regressed() const {
+  return std::any_of(rows.begin(), rows.end(),
+                     [](const MetricRow& r) { return r.verdict == Verdict::kRegressed; });
+}
+
+int Comparison::regressions() const {
+  int n = 0;
+  for (const auto& cell : cells) {
+    for (const auto& row : cell.rows) n += row.verdict == Verdict::kRegressed ? 1 : 0;
+  }
+  return n;
+}
+
+Comparison compare_results(const json& baseline, const json& current, const Tolerances& tol,
+                           const std::string& bf, const std::string& cf) {
+  if (!(tol.rmse_abs_mm >= 0) || !(tol.rmse_rel >= 0) || !(tol.speed_rel >= 0)) {
+    throw std::invalid_argument("compare: tolerances must be >= 0");
+  }
+  check_same_suite(baseline, current, bf, cf);
+  const std::vector<Cell> b_cells = group_cells(baseline), c_cells = group_cells(current);
+  const CellMap b_map = index_cells(b_cells), c_map = index_cells(c_cells);
+  check_same_cells(b_map, c_map, bf, cf);
+
+  const bool relative = tol.speed_reference != "none";
+  const auto require_reference = [&](const std::vector<Cell>& cells, const std::string& file) {
+    if (has_variant(cells, tol.speed_reference)) return;
+    throw std::invalid_argument(file + ": the speed reference variant '" + tol.speed_reference +
+                                "' is not in the suite (pass --speed-reference VARIANT, or none "
+                                "for absolute seconds on one machine)");
+  };
+  if (relative) {
+    require_reference(b_cells, bf);
+    require_reference(c_cells, cf);
+  }
+
+  Comparison out{bf, cf, baseline.at("meta"), current.at("meta"), tol, {}};
+  for (const Cell& b : b_cells) {
+    const Cell& c = *c_map.at(b.key);
+    CellComparison cell{b.key, {}};
+    cell.rows.push_back(status_row(b, c));
+    cell.rows.push_back(success_row(b, c));
+
+    const Value bt = median_field(b, "runtime_s"), ct = median_field(c, "runtime_s");
+    if (!relative) {
+      cell.rows.push_back(speed_row("runtime_s", bt, ct, 4, tol));
+    } else {
+      cell.rows.push_back(info_row("runtime_s", bt, ct, 4, " s"));
+      if (b.key.variant == tol.speed_reference) {
+        MetricRow row = info_row("speed_ratio", 1.0, 1.0, 3, "");
+        row.note = "the speed reference";
+        cell.rows.push_back(row);
+      } else {
+        cell.rows.push_back(speed_row(
+            "speed_ratio", ratio(bt, reference_runtime(b_map, b.key, tol.speed_reference)),
+            ratio(ct, reference_runtime(c_map, b.key, tol.speed_reference)), 3, tol));
+      }
+    }
+    for (const char* key : {"rmse_mm", "rmse_x_mm", "rmse_y_mm", "rmse_z_mm"}) {
+      cell.rows.push_back(accuracy_row(key, median_field(b, key), median_field(c, key), tol));
+    }
+    cell.rows.push_back(
+        accuracy_row("floor_gap_mm", median_of(b, floor_gap), median_of(c, floor_gap), tol));
+    cell.rows.push_back(accuracy_row("nn_rmse_mm", median_field(b, "nn_rmse_mm"),
+                                     median_field(c, "nn_rmse_mm"), tol));
+    MetricRow floor = info_row("floor_rmse_mm", median_field(b, "floor_rmse_mm"),
+                               median_field(c, "floor_rmse_mm"), 3, " mm");
+    if (floor.baseline && floor.current &&
+        std::abs(*floor.current - *floor.baseline) > 0.01 * std::abs(*floor.baseline)) {
+      floor.note = "the floor depends on the data only: did the sequence change?";
+    }
+    cell.rows.push_back(floor);
+    cell.rows.push_back(info_row("rot_err_deg", median_field(b, "rot_err_deg"),
+                                 median_field(c, "rot_err_deg"), 3, " deg"));
+    cell.rows.push_back(info_row("trans_err_mm", median_field(b, "trans_err_mm"),
+                                 median_field(c, "trans_err_mm"), 3, " mm"));
+    out.cells.push_back(std::move(cell));
+  }
+  return out;
+}
+
+}  // namespace bathbench::gate

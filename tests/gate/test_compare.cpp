@@ -1,0 +1,360 @@
+// The regression gate on hand-made results files: identical files pass, a 50% worse RMSE, a
+// variant slowed 3x against an unchanged reference and a run that now fails are regressions;
+// missing runs, different suites and bad files are unusable input (std::invalid_argument).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "bench/gate/compare.hpp"
+#include "bench/gate/render.hpp"
+#include "bench/gate/results_file.hpp"
+
+namespace bathbench::gate {
+namespace {
+
+using nlohmann::json;
+
+// A results file of a small suite: {icp, paper} x {tilt (generated), twist (recorded)} x
+// {pair, track} x 2 repeats, with made-up but plausible numbers.
+json make_results() {
+  json runs = json::array();
+  int cell = 0;
+  for (const std::string sequence : {"tilt", "twist"}) {
+    for (const std::string protocol : {"pair", "track"}) {
+      for (const std::string variant : {"icp", "paper"}) {
+        for (int repeat = 0; repeat < 2; ++repeat) {
+          const double rmse = variant == "icp" ? 6.0 : 3.0;
+          runs.push_back({{"cell", cell},
+                          {"backend", variant},
+                          {"variant", variant},
+                          {"scenario", sequence},
+                          {"subject", "s1"},
+                          {"posture", sequence},
+                          {"protocol", protocol},
+                          {"repeat", repeat},
+                          {"status", "ok"},
+                          {"converged", true},
+                          {"runtime_s", (variant == "icp" ? 0.10 : 0.50) + 0.01 * repeat},
+                          {"rmse_mm", rmse},
+                          {"rmse_x_mm", rmse / 2},
+                          {"rmse_y_mm", rmse / 3},
+                          {"rmse_z_mm", rmse / 4},
+                          {"floor_rmse_mm", 1.5},
+                          {"rot_err_deg", 0.5},
+                          {"trans_err_mm", 2.0},
+                          {"nn_rmse_mm", 1.0}});
+        }
+        ++cell;
+      }
+    }
+  }
+  const json suite = {{"format", "bathbench.suite/1"},
+                      {"name", "smoke"},
+                      {"repeats", 2},
+                      {"threads", 1},
+                      {"protocols", {"pair", "track"}},
+                      {"sequence_set", {{"frames", 4}}},
+                      {"variants", {"icp", "paper"}}};
+  return {{"format", "bathbench.results/1"},
+          {"meta",
+           {{"git_revision", "0123456789abcdef"},
+            {"threads", 1},
+            {"complete", true},
+            {"suite", {{"file", "smoke.json"}, {"name", "smoke"}, {"content", suite}}}}},
+          {"runs", runs}};
+}
+
+Comparison compare(const json& baseline, const json& current, const Tolerances& tol = {}) {
+  check_results(baseline, "A.json");
+  check_results(current, "B.json");
+  return compare_results(baseline, current, tol, "A.json", "B.json");
+}
+
+const MetricRow& row_of(const Comparison& c, const std::string& variant, const std::string& seq,
+                        const std::string& protocol, const std::string& metric) {
+  for (const auto& cell : c.cells) {
+    if (cell.key.variant != variant || cell.key.scenario != seq || cell.key.protocol != protocol) {
+      continue;
+    }
+    for (const auto& row : cell.rows) {
+      if (row.metric == metric) return row;
+    }
+  }
+  throw std::runtime_error("no row " + variant + " " + seq + " " + protocol + " " + metric);
+}
+
+// Applies f to every run of one cell.
+template <typename F>
+void edit_cell(json& results, const std::string& variant, const std::string& seq,
+               const std::string& protocol, F f) {
+  for (json& run : results["runs"]) {
+    if (run["variant"] == variant && run["scenario"] == seq && run["protocol"] == protocol) f(run);
+  }
+}
+
+std::string unusable_message(const json& baseline, const json& current) {
+  try {
+    compare(baseline, current);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GateCompare, IdenticalFilesPass) {
+  const json results = make_results();
+  const Comparison c = compare(results, results);
+  EXPECT_EQ(c.cells.size(), 8u);
+  EXPECT_EQ(c.regressions(), 0);
+  for (const auto& cell : c.cells) {
+    EXPECT_GE(cell.rows.size(), 12u);
+    for (const auto& row : cell.rows) EXPECT_NE(row.verdict, Verdict::kImproved) << row.metric;
+  }
+  EXPECT_NE(render_markdown(c).find("PASS (0 regression(s) in 8 cells)"), std::string::npos);
+  EXPECT_EQ(render_json(c)["regressed"], false);
+}
+
+TEST(GateCompare, RmseFiftyPercentWorseFails) {
+  const json baseline = make_results();
+  json current = baseline;
+  edit_cell(current, "paper", "tilt", "pair",
+            [](json& run) { run["rmse_mm"] = run["rmse_mm"].get<double>() * 1.5; });
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(c.regressions(), 2);  // rmse_mm and the gap to the floor, in that one cell only
+  const MetricRow& rmse = row_of(c, "paper", "tilt", "pair", "rmse_mm");
+  EXPECT_EQ(rmse.verdict, Verdict::kRegressed);
+  EXPECT_DOUBLE_EQ(*rmse.baseline, 3.0);
+  EXPECT_DOUBLE_EQ(*rmse.current, 4.5);
+  EXPECT_EQ(row_of(c, "paper", "tilt", "pair", "floor_gap_mm").verdict, Verdict::kRegressed);
+  EXPECT_EQ(row_of(c, "paper", "tilt", "track", "rmse_mm").verdict, Verdict::kPass);
+  EXPECT_NE(render_markdown(c).find("FAIL (2 regression(s)"), std::string::npos);
+}
+
+TEST(GateCompare, PerAxisRmseIsGatedToo) {
+  const json baseline = make_results();
+  json current = baseline;
+  edit_cell(current, "icp", "twist", "track", [](json& run) { run["rmse_z_mm"] = 3.0; });  // 1.5
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(c.regressions(), 1);
+  EXPECT_EQ(row_of(c, "icp", "twist", "track", "rmse_z_mm").verdict, Verdict::kRegressed);
+}
+
+TEST(GateCompare, AccuracyNeedsBothTolerancesExceeded) {
+  const json baseline = make_results();
+  Tolerances tol;
+  tol.rmse_abs_mm = 0.25;
+  tol.rmse_rel = 0.10;
+  json current = baseline;
+  // paper pair tilt: 3.0 -> 3.2 mm is +6.7% and +0.2 mm: neither exceeded.
+  // icp pair tilt: 6.0 -> 6.4 mm is +6.7% and +0.4 mm (its gap to the 1.5 mm floor +8.9%):
+  // only the absolute one.
+  // paper track tilt: rmse_x 1.5 -> 1.7 mm is +13% but +0.2 mm: only the relative one.
+  edit_cell(current, "paper", "tilt", "pair", [](json& run) { run["rmse_mm"] = 3.2; });
+  edit_cell(current, "icp", "tilt", "pair", [](json& run) { run["rmse_mm"] = 6.4; });
+  edit_cell(current, "paper", "tilt", "track", [](json& run) { run["rmse_x_mm"] = 1.7; });
+  EXPECT_EQ(compare(baseline, current, tol).regressions(), 0);
+  // icp pair tilt: 6.0 -> 6.7 mm is +11.7% and +0.7 mm: both, a regression.
+  edit_cell(current, "icp", "tilt", "pair", [](json& run) { run["rmse_mm"] = 6.7; });
+  const Comparison c = compare(baseline, current, tol);
+  EXPECT_EQ(row_of(c, "icp", "tilt", "pair", "rmse_mm").verdict, Verdict::kRegressed);
+  EXPECT_EQ(row_of(c, "icp", "tilt", "pair", "floor_gap_mm").verdict, Verdict::kRegressed);
+  EXPECT_EQ(c.regressions(), 2);
+}
+
+TEST(GateCompare, BetterRmseIsAnImprovementNotARegression) {
+  const json baseline = make_results();
+  json current = baseline;
+  edit_cell(current, "paper", "twist", "pair", [](json& run) { run["rmse_mm"] = 2.0; });
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(c.regressions(), 0);
+  EXPECT_EQ(row_of(c, "paper", "twist", "pair", "rmse_mm").verdict, Verdict::kImproved);
+}
+
+TEST(GateCompare, VariantSlowedThreeTimesFailsTheSpeedCheck) {
+  const json baseline = make_results();
+  json current = baseline;
+  edit_cell(current, "paper", "tilt", "pair",
+            [](json& run) { run["runtime_s"] = run["runtime_s"].get<double>() * 3.0; });
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(c.regressions(), 1);
+  const MetricRow& speed = row_of(c, "paper", "tilt", "pair", "speed_ratio");
+  EXPECT_EQ(speed.verdict, Verdict::kRegressed);
+  EXPECT_NEAR(*speed.baseline, 0.505 / 0.105, 1e-12);  // medians of the two repeats
+  EXPECT_NEAR(*speed.current / *speed.baseline, 3.0, 1e-12);
+  EXPECT_EQ(row_of(c, "paper", "tilt", "pair", "runtime_s").verdict, Verdict::kInfo);
+}
+
+TEST(GateCompare, WholeMachineThreeTimesSlowerPasses) {
+  const json baseline = make_results();
+  json current = baseline;
+  for (json& run : current["runs"]) run["runtime_s"] = run["runtime_s"].get<double>() * 3.0;
+  EXPECT_EQ(compare(baseline, current).regressions(), 0);
+  // The same files in absolute seconds: every cell slowed.
+  Tolerances absolute;
+  absolute.speed_reference = "none";
+  EXPECT_EQ(compare(baseline, current, absolute).regressions(), 8);
+}
+
+TEST(GateCompare, SpeedWithinToleranceAndReferenceRow) {
+  const json baseline = make_results();
+  json current = baseline;
+  edit_cell(current, "paper", "twist", "track",
+            [](json& run) { run["runtime_s"] = run["runtime_s"].get<double>() * 1.2; });
+  Tolerances tol;
+  tol.speed_rel = 0.4;
+  const Comparison c = compare(baseline, current, tol);
+  EXPECT_EQ(c.regressions(), 0);
+  EXPECT_EQ(row_of(c, "icp", "twist", "track", "speed_ratio").note, "the speed reference");
+  tol.speed_rel = 0.1;
+  EXPECT_EQ(compare(baseline, current, tol).regressions(), 1);
+}
+
+TEST(GateCompare, OkRunThatNowFailsIsARegression) {
+  const json baseline = make_results();
+  json current = baseline;
+  edit_cell(current, "paper", "twist", "pair", [](json& run) {
+    if (run["repeat"] != 1) return;
+    run["status"] = "SAC-IA found no hypothesis";
+    run["converged"] = false;
+  });
+  const Comparison c = compare(baseline, current);
+  const MetricRow& status = row_of(c, "paper", "twist", "pair", "status");
+  EXPECT_EQ(status.verdict, Verdict::kRegressed);
+  EXPECT_NE(status.note.find("repeat 1: SAC-IA found no hypothesis"), std::string::npos);
+  const MetricRow& success = row_of(c, "paper", "twist", "pair", "success_rate");
+  EXPECT_EQ(success.verdict, Verdict::kRegressed);
+  EXPECT_DOUBLE_EQ(*success.baseline, 1.0);
+  EXPECT_DOUBLE_EQ(*success.current, 0.5);
+  EXPECT_EQ(c.regressions(), 2);  // the other repeat's metrics are unchanged
+}
+
+TEST(GateCompare, AllRepeatsFailingLosesTheMetrics) {
+  const json baseline = make_results();
+  json current = baseline;
+  edit_cell(current, "icp", "tilt", "track", [](json& run) {
+    run["status"] = "error: too few points";
+    for (const char* key : {"runtime_s", "rmse_mm", "rmse_x_mm", "rmse_y_mm", "rmse_z_mm",
+                            "floor_rmse_mm", "nn_rmse_mm"}) {
+      run[key] = nullptr;
+    }
+  });
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(row_of(c, "icp", "tilt", "track", "status").verdict, Verdict::kRegressed);
+  EXPECT_EQ(row_of(c, "icp", "tilt", "track", "rmse_mm").verdict, Verdict::kRegressed);
+  EXPECT_EQ(row_of(c, "icp", "tilt", "track", "rmse_mm").change, "lost");
+  // Without its reference the paper's ratio cannot be formed: said, not gated.
+  EXPECT_EQ(row_of(c, "paper", "tilt", "track", "speed_ratio").verdict, Verdict::kInfo);
+}
+
+TEST(GateCompare, FailedInBothIsNoRegression) {
+  json baseline = make_results();
+  edit_cell(baseline, "paper", "tilt", "pair", [](json& run) {
+    run["status"] = "too few keypoints";
+    run["rmse_mm"] = nullptr;
+  });
+  EXPECT_EQ(compare(baseline, baseline).regressions(), 0);
+  json current = make_results();  // now it works: improvements only
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(c.regressions(), 0);
+  EXPECT_EQ(row_of(c, "paper", "tilt", "pair", "success_rate").verdict, Verdict::kImproved);
+}
+
+TEST(GateCompare, MissingRunIsUnusableAndNamed) {
+  const json baseline = make_results();
+  json current = baseline;
+  json kept = json::array();
+  for (const json& run : current["runs"]) {
+    if (!(run["variant"] == "paper" && run["scenario"] == "twist" && run["protocol"] == "track")) {
+      kept.push_back(run);
+    }
+  }
+  current["runs"] = kept;
+  const std::string message = unusable_message(baseline, current);
+  EXPECT_NE(message.find("runs missing"), std::string::npos) << message;
+  EXPECT_NE(message.find("in A.json but not in B.json:\n  paper | twist/s1/twist | track"),
+            std::string::npos)
+      << message;
+  // And the other way round.
+  const std::string reverse = unusable_message(current, baseline);
+  EXPECT_NE(reverse.find("in B.json but not in A.json:\n  paper | twist/s1/twist | track"),
+            std::string::npos)
+      << reverse;
+}
+
+TEST(GateCompare, DifferentSuitesAreUnusable) {
+  const json baseline = make_results();
+  json renamed = baseline;
+  renamed["meta"]["suite"]["name"] = "paper_tables";
+  EXPECT_NE(unusable_message(baseline, renamed).find("different suites"), std::string::npos);
+  json resized = baseline;
+  resized["meta"]["suite"]["content"]["sequence_set"]["frames"] = 8;
+  const std::string message = unusable_message(baseline, resized);
+  EXPECT_NE(message.find("differs between A.json and B.json in: sequence_set"), std::string::npos)
+      << message;
+  json threads = baseline;
+  threads["meta"]["threads"] = 2;
+  EXPECT_NE(unusable_message(baseline, threads).find("different thread counts"), std::string::npos);
+  // The text and the repeat count may differ.
+  json reworded = baseline;
+  reworded["meta"]["suite"]["content"]["description"] = "new words";
+  reworded["meta"]["suite"]["content"]["repeats"] = 5;
+  EXPECT_EQ(compare(baseline, reworded).regressions(), 0);
+}
+
+TEST(GateCompare, MissingSpeedReferenceIsUnusable) {
+  const json results = make_results();
+  Tolerances tol;
+  tol.speed_reference = "gicp";
+  EXPECT_THROW(compare_results(results, results, tol, "A.json", "B.json"), std::invalid_argument);
+}
+
+TEST(GateResultsFile, BadFilesAreRejectedWithTheirName) {
+  const std::string dir = ::testing::TempDir();
+  const std::string missing = dir + "gate_no_such_file.json";
+  try {
+    read_results_file(missing);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(missing + ": cannot be read"), std::string::npos);
+  }
+  const std::string garbage = dir + "gate_garbage.json";
+  std::ofstream(garbage) << "{ not json";
+  EXPECT_THROW(read_results_file(garbage), std::invalid_argument);
+
+  json wrong = make_results();
+  wrong["format"] = "bathbench.results/2";
+  EXPECT_THROW(check_results(wrong, "x.json"), std::invalid_argument);
+  json incomplete = make_results();
+  incomplete["meta"]["complete"] = false;
+  EXPECT_THROW(check_results(incomplete, "x.json"), std::invalid_argument);
+  json keyless = make_results();
+  keyless["runs"][3].erase("posture");
+  try {
+    check_results(keyless, "x.json");
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "x.json: runs[3].posture: missing or not a string");
+  }
+}
+
+TEST(GateResultsFile, CellsWithTheSameFieldsAreToldApartByTheHarnessCell) {
+  json results = make_results();
+  // A second tilt sequence (other overrides) gives cells whose five fields repeat.
+  json extra = json::array();
+  for (json run : results["runs"]) {
+    if (run["scenario"] != "tilt") continue;
+    run["cell"] = run["cell"].get<int>() + 100;
+    extra.push_back(run);
+  }
+  for (const json& run : extra) results["runs"].push_back(run);
+  const std::vector<Cell> cells = group_cells(results);
+  ASSERT_EQ(cells.size(), 12u);
+  EXPECT_EQ(cells[8].key.ordinal, 2);
+  EXPECT_EQ(cells[8].key.sequence_text(), "tilt/s1/tilt #2");
+  EXPECT_EQ(cells[8].runs.size(), 2u);
+  EXPECT_EQ(compare(results, results).regressions(), 0);
+}
+
+}  // namespace
+}  // namespace bathbench::gate
