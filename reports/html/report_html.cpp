@@ -420,10 +420,12 @@ std::string report_html(const std::string& out_dir, const json& results,
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>"
     << escape_html(options.title) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
   s << "<h1>" << escape_html(options.title) << "</h1>\n<p>";
-  for (const char* k : {"suite", "date", "git_revision"}) {
-    if (meta.contains(k) && !meta.at(k).is_structured()) {
-      s << escape_html(k) << ": <code>" << escape_html(text_of(meta.at(k))) << "</code> ";
-    }
+  for (const char* k : {"suite", "date", "git_revision", "git_dirty", "build_type"}) {
+    if (!meta.contains(k)) continue;
+    json v = meta.at(k);
+    if (v.is_object()) v = v.value("name", v.value("file", json()));  // meta.suite: {file, name}
+    if (v.is_structured() || v.is_null()) continue;
+    s << escape_html(k) << ": <code>" << escape_html(text_of(v)) << "</code> ";
   }
   const std::size_t n_runs = results.contains("runs") ? results.at("runs").size() : 0;
   s << "· " << n_runs << " runs · " << g.variants.size() << " backends · " << g.postures.size()
