@@ -297,6 +297,7 @@ std::string figures_section(const std::vector<Figure>& figures, const ReportOpti
   std::ostringstream s;
   s << "<section id=\"figures\"><h2>Figures</h2>\n";
   if (figures.empty()) s << "<p>No images were written for this run.</p>\n";
+  for (const auto& note : o.notes) s << "<p class=\"note\">" << escape_html(note) << "</p>\n";
   for (const auto& [kind, heading] : figure_kinds()) {
     std::vector<const Figure*> of_kind;
     for (const auto& f : figures) {
@@ -405,6 +406,7 @@ figure{margin:0;border:1px solid #ddd;padding:8px;max-width:100%;background:#fff
 figure img{max-width:100%;height:auto;display:block;border:1px solid #eee}
 figcaption{font-size:13px;margin-top:6px}
 .file{color:#777;font-size:12px}
+.note{color:#8a4b00}
 pre{background:#f7f7f7;padding:8px;overflow:auto;font-size:12px}
 code{background:#f3f3f3;padding:0 3px}
 )";

@@ -10,12 +10,14 @@
 // DIR/images/ for the README and for anyone who wants the files.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace bathbench::report {
 
 struct ReportOptions {
   std::string title = "bathbench report";
-  bool inline_images = true;  ///< false: <img src="images/…"> next to the page instead
+  bool inline_images = true;       ///< false: <img src="images/…"> next to the page instead
+  std::vector<std::string> notes;  ///< shown under Figures (e.g. figures that could not be drawn)
 };
 
 /// `results` is results.json (bathbench.results/1: `meta`, `runs`). Writes DIR/report.html

@@ -76,6 +76,7 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
   }
 
   std::map<std::string, std::optional<PairFrames>> cache;  // by sequence and frame pair
+  std::vector<std::string> notes;
   for (const auto& ps : order) {
     struct Drawn {
       FigureLabel label;
@@ -90,7 +91,16 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
       const std::string key = r->value("sequence", json()).dump() + "#" +
                               r->value("source_frame", json()).dump() + ">" +
                               r->value("target_frame", json()).dump();
-      if (!cache.count(key)) cache[key] = frames(*r);
+      if (!cache.count(key)) {
+        // A sequence that cannot be had again (a folder gone since the run) costs its figures,
+        // not the report: the page says which.
+        try {
+          cache[key] = frames(*r);
+        } catch (const std::exception& e) {
+          cache[key] = std::nullopt;
+          notes.push_back("No figures for " + ps.first + " · " + ps.second + ": " + e.what());
+        }
+      }
       const std::optional<PairFrames>& f = cache[key];
       if (!f) continue;
       // Everything drawn in the chair frame when the caller gives it: T' = C T C⁻¹.
@@ -125,7 +135,9 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
                                            ErrorRange{0.0f, std::max(hi, 1e-3f)}));
     }
   }
-  write_report_html(out_dir, results, options);
+  ReportOptions o = options;
+  o.notes.insert(o.notes.end(), notes.begin(), notes.end());
+  write_report_html(out_dir, results, o);
   return written;
 }
 

@@ -34,7 +34,8 @@ using PairFramesFn = std::function<std::optional<PairFrames>(const nlohmann::jso
 /// For every pair-protocol posture × subject × variant with status ok, the repeat with the median
 /// runtime gets a Figure 10 analogue (back and side view) and, with ground truth, an error map
 /// whose range is shared by the variants of that posture and subject (so colours compare).
-/// Then write_report_html(). Returns the figures written.
+/// Then write_report_html(). An exception from `frames` skips that sequence's figures and is
+/// named on the page; exceptions from drawing or writing propagate. Returns the figures written.
 std::vector<FigureInfo> write_run_report(const std::string& out_dir, const nlohmann::json& results,
                                          const PairFramesFn& frames,
                                          const ReportOptions& options = {});

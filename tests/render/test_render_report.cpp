@@ -241,6 +241,16 @@ TEST(RunReport, OneFigurePerCellFromTheMedianRepeatAndFramesFetchedOnce) {
   EXPECT_NEAR(side.at("data").at("rmse_mm").get<double>(), 0.0, 1e-3);
   EXPECT_TRUE(fs::exists(dir / "report.html"));
   EXPECT_THROW(transform_from_json(nlohmann::json::array({1, 2, 3})), std::invalid_argument);
+
+  // A sequence that cannot be opened costs its figures, not the page.
+  const fs::path dir2 = fresh_dir("run_report_missing");
+  const auto none = write_run_report(dir2.string(), {{"runs", runs}},
+                                     [](const nlohmann::json&) -> std::optional<PairFrames> {
+                                       throw std::runtime_error("gone/sequence.json: missing");
+                                     });
+  EXPECT_TRUE(none.empty());
+  const std::string html = read_file((dir2 / "report.html").string());
+  EXPECT_NE(html.find("No figures for tilt · s1: gone/sequence.json: missing"), std::string::npos);
 }
 
 TEST(RegionsFigure, QuadrantsAndLinesOnTheSkin) {
