@@ -115,11 +115,6 @@ json write_demo_report(const std::string& out_dir, const DemoOptions& o) {
   for (const std::string subject : {"s1", "s2"}) {
     for (const auto& posture : postures) {
       const Points target = moved_all(body.back, posture);
-      const FigureLabel who{posture, subject, "", "Synthetic demo data."};
-      if (subject == "s1") {
-        write_back_figure(figure_path(out_dir, "back", who), body.body, body.back,
-                          render::View::back, who);
-      }
       for (const auto& b : backends) {
         const Eigen::Isometry3d T = disturbed(posture_motion(posture), b.mm, b.deg, rng);
         // The metrics the charts read, from the same correspondences the error map shows.
@@ -228,6 +223,7 @@ json write_demo_report(const std::string& out_dir, const DemoOptions& o) {
         f.target = moved_all(body.back, record.at("posture").get<std::string>());
         f.truth_source = f.source;
         f.truth_target = f.target;
+        f.body = body.body;
         return f;
       },
       ro);

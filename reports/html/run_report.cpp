@@ -85,6 +85,7 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
     };
     std::vector<Drawn> maps;
     FigureStyle style;
+    bool body_drawn = false;
     for (const auto& v : variants[ps]) {
       const json* r = representative(cells[{ps.first, ps.second, v}]);
       if (!r) continue;
@@ -107,6 +108,14 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
       const Eigen::Isometry3d C = f->T_chair_camera.value_or(Eigen::Isometry3d::Identity());
       style.frame = f->T_chair_camera ? render::DataFrame::chair : render::DataFrame::camera;
       const Eigen::Isometry3d T = C * transform_from_json(r->at("T_target_source")) * C.inverse();
+      if (!body_drawn && !f->body.empty()) {
+        const FigureLabel who{ps.first, ps.second, "",
+                              "Ground-truth labels of the source frame (frame " +
+                                  r->value("source_frame", json(0)).dump() + ")."};
+        written.push_back(write_back_figure(figure_path(out_dir, "back", who), moved(f->body, C),
+                                            moved(f->source, C), render::View::back, who, style));
+        body_drawn = true;
+      }
       const FigureLabel label{
           ps.first, ps.second, v,
           "Repeat " + r->value("repeat", json(0)).dump() + " (median running time of the cell)."};

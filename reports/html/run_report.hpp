@@ -21,6 +21,11 @@ struct PairFrames {
   /// Optional ground truth (same size): s_k on frame i and s*_k, where that surface point went in
   /// frame j. Empty: no error map.
   Points truth_source, truth_target;
+  /// Optional: the body in the source frame (labels back and other body, above the seat: the
+  /// figure is framed on everything it is given). With it, each posture and subject also gets a
+  /// Figure 9 analogue of the ground-truth labels: body black, source (the labelled back) blue.
+  /// The pipeline's recognised back is the scene protocol's to draw.
+  Points body;
   /// Optional: draw in the chair frame (Y up), so the side view stays level when the camera is
   /// pitched. Without it the camera frame is used.
   std::optional<Eigen::Isometry3d> T_chair_camera;

@@ -226,10 +226,13 @@ TEST(RunReport, OneFigurePerCellFromTheMedianRepeatAndFramesFetchedOnce) {
                                           f.target = target;
                                           f.truth_source = source;
                                           f.truth_target = target;
+                                          f.body = source;
                                           return f;
                                         });
-  EXPECT_EQ(calls, 1);            // one sequence and frame pair, shared by the variants
-  ASSERT_EQ(figures.size(), 4u);  // a and c: a pair figure and an error map each
+  EXPECT_EQ(calls, 1);  // one sequence and frame pair, shared by the variants
+  // a and c: a pair figure and an error map each; one back figure for the posture and subject.
+  ASSERT_EQ(figures.size(), 5u);
+  EXPECT_TRUE(fs::exists(dir / "images" / "back_tilt_s1.png"));
   const fs::path a = dir / "images" / "pair_tilt_s1_a.png";
   ASSERT_TRUE(fs::exists(a));
   EXPECT_FALSE(fs::exists(dir / "images" / "pair_tilt_s1_b.png"));
