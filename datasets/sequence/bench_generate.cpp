@@ -2,6 +2,8 @@
 // Run: build/bin/bench_generate [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 
+#include "datasets/sequence/depth_sensor.hpp"
+#include "datasets/sequence/rasterizer.hpp"
 #include "datasets/sequence/synthetic_sequence.hpp"
 
 namespace {
@@ -26,8 +28,44 @@ void BM_GenerateFrame(benchmark::State& state, const char* posture, const char* 
   state.counters["pixels"] = seq->info().camera.width * seq->info().camera.height;
 }
 
+// The parts of a frame: posing the body (and the scene into the camera frame), rasterizing,
+// the depth noise.
+void BM_PoseMesh(benchmark::State& state) {
+  const auto seq = bathbench::make_synthetic_sequence(posture_file("tilt"));
+  int i = 0;
+  for (auto _ : state) {
+    bathbench::Mesh m = seq->mesh(i);
+    benchmark::DoNotOptimize(m.vertices.data());
+    i = (i + 1) % seq->info().frame_count;
+  }
+  state.counters["triangles"] = static_cast<double>(seq->mesh(0).triangles.size());
+}
+
+void BM_Rasterize(benchmark::State& state) {
+  const auto seq = bathbench::make_synthetic_sequence(posture_file("tilt"));
+  const bathbench::Mesh m = seq->mesh(0);
+  for (auto _ : state) {
+    bathbench::RasterImage img = bathbench::rasterize(m, seq->info().camera);
+    benchmark::DoNotOptimize(img.depth.data());
+  }
+}
+
+void BM_DepthNoise(benchmark::State& state) {
+  const auto seq = bathbench::make_synthetic_sequence(posture_file("tilt"));
+  const bathbench::RasterImage img = bathbench::rasterize(seq->mesh(0), seq->info().camera);
+  uint64_t seed = 0;
+  for (auto _ : state) {
+    bathbench::PointTable c = bathbench::simulate_depth_sensor(
+        img, seq->triangle_labels(), seq->info().camera, seq->scenario().noise, ++seed);
+    benchmark::DoNotOptimize(c.xyz.data());
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_PoseMesh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Rasterize)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DepthNoise)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GenerateFrame, tilt_s1, "tilt", "s1")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GenerateFrame, arm_swing_s2, "arm_swing", "s2")->Unit(benchmark::kMillisecond);
 

@@ -244,8 +244,11 @@ std::string mesh_file_name(int index) {
 void write_sequence(const SequenceSource& source, const std::string& dir,
                     const SequenceWriteOptions& options) {
   const SequenceInfo& info = source.info();
-  const fs::path target = fs::path(dir).lexically_normal();
-  if (target.empty()) throw std::invalid_argument("write_sequence: empty output folder name");
+  fs::path target = fs::path(dir).lexically_normal();
+  if (!target.empty() && target.filename().empty()) target = target.parent_path();  // "out/"
+  if (target.empty() || target == "." || target == "..") {
+    throw std::invalid_argument("write_sequence: '" + dir + "' is not a folder name to write");
+  }
   if (fs::exists(target)) {
     if (!fs::is_directory(target) ||
         !(fs::is_empty(target) || fs::exists(target / "sequence.json"))) {

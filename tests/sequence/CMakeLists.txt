@@ -17,3 +17,8 @@ if(PCL_IO_FOUND)
   bathbench_test(test_sequence_pcl SOURCES test_pcl_open.cpp ${_sequence_extra}
                  LIBS ${_sequence_libs} bathbench_pcl ${PCL_IO_LIBRARIES})
 endif()
+
+# With the real procedural body (datasets/synthetic).
+if(TARGET bathbench_body)
+  bathbench_test(test_sequence_body_motion SOURCES test_body_motion.cpp LIBS ${_sequence_libs})
+endif()

@@ -102,6 +102,11 @@ TEST(SequenceFolder, FailedWriteLeavesNothingAndKeepsTheOldFolder) {
   write_file_atomically((root / "other" / "notes.txt").string(), "mine");
   EXPECT_THROW(write_sequence(*seq, (root / "other").string()), std::runtime_error);
   EXPECT_TRUE(fs::exists(root / "other" / "notes.txt"));
+  // "DIR/" names DIR, not a folder inside it.
+  write_sequence(*seq, (root / "slash").string() + "/");
+  EXPECT_TRUE(fs::exists(root / "slash" / "sequence.json"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator()), 3);
+  EXPECT_EQ(std::distance(fs::directory_iterator(root / "slash"), fs::directory_iterator()), 4);
 }
 
 std::string open_error(const fs::path& dir) {
