@@ -12,7 +12,7 @@ namespace bathbench::cli {
 int cmd_generate(const Args& args) {
   ArgParser parser(
       "generate",
-      "bathbench generate --scenario FILE [--set key=value]... --out DIR\n"
+      "--scenario FILE [--set key=value]... --out DIR\n\n"
       "  Writes DIR/sequence.json, DIR/frames/NNNNNN.pcd, DIR/meshes/NNNNNN.ply and\n"
       "  DIR/background.pcd (datasets/FORMAT.md). Keys: any scenario field, dotted for\n"
       "  nested ones (motion.amplitude_deg=10, noise.enabled=false); subject=s1|s2,\n"

@@ -79,7 +79,7 @@ BackMotion back_motion(const SequenceSource& seq, const PointTable& first) {
 int cmd_inspect(const Args& args) {
   ArgParser parser(
       "inspect",
-      "bathbench inspect DIR [--json]\n"
+      "DIR [--json]\n\n"
       "  Reads every frame of a bathbench.sequence/1 folder and prints frames, points,\n"
       "  valid points, label counts, whether ground truth and meshes are present, the\n"
       "  camera and T_chair_camera.");
