@@ -162,7 +162,8 @@ FigureInfo write_pair_figure(const std::string& png_path, const Points& source,
 }
 
 FigureInfo write_back_figure(const std::string& png_path, const Points& body, const Points& back,
-                             View view, const FigureLabel& label, const FigureStyle& style) {
+                             View view, const FigureLabel& label, const FigureStyle& style,
+                             bool ground_truth) {
   Scene scene;
   // The back is usually a subset of the body at the same coordinates: drawn first, it wins the
   // depth ties (GL_LESS), so it shows blue.
@@ -170,9 +171,13 @@ FigureInfo write_back_figure(const std::string& png_path, const Points& body, co
   scene.layers.push_back(layer(body, kBlack, style));
   FigureInfo info;
   info.kind = "back";
-  info.title = "Back recognition: " + who(label);
+  info.title = (ground_truth ? "Back (ground truth): " : "Back recognition: ") + who(label);
   info.caption = with_note(
-      "Black: the preprocessed body. Blue: the points recognised as the back. " + view_words(view),
+      std::string(ground_truth ? "Black: the body (ground-truth labels, above the seat). Blue: the "
+                                 "points labelled back skin. "
+                               : "Black: the preprocessed body. Blue: the points recognised as "
+                                 "the back. ") +
+          view_words(view),
       label);
   return finish(png_path, scene, options_for(view, style, false), info, label,
                 {{"n_body", body.size()}, {"n_back", back.size()}});

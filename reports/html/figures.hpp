@@ -51,10 +51,11 @@ FigureInfo write_pair_figure(const std::string& png_path, const Points& source,
                              render::View view = render::View::back_and_side,
                              const FigureLabel& label = {}, const FigureStyle& style = {});
 
-/// Figure 9 analogue: the preprocessed body black, the recognised back blue.
+/// Figure 9 analogue: the preprocessed body black, the recognised back blue. With
+/// `ground_truth`, the caption says the blue is the generator's back label instead.
 FigureInfo write_back_figure(const std::string& png_path, const Points& body, const Points& back,
                              render::View view = render::View::back, const FigureLabel& label = {},
-                             const FigureStyle& style = {});
+                             const FigureStyle& style = {}, bool ground_truth = false);
 
 /// Figure 5 analogue. Left and right are the person's (the image's, in the back view).
 struct RegionFigureInput {

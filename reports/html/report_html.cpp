@@ -244,7 +244,7 @@ struct Figure {
 
 const std::vector<std::pair<std::string, std::string>>& figure_kinds() {
   static const std::vector<std::pair<std::string, std::string>> kinds = {
-      {"back", "Back recognition (Figure 9 analogue)"},
+      {"back", "Body and back (Figure 9 analogue)"},
       {"regions", "Back regions (Figure 5 analogue)"},
       {"pair", "Alignment before and after motion (Figure 10 analogue)"},
       {"error", "Per-point error on the back"},

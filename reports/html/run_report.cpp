@@ -110,10 +110,10 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
       const Eigen::Isometry3d T = C * transform_from_json(r->at("T_target_source")) * C.inverse();
       if (!body_drawn && !f->body.empty()) {
         const FigureLabel who{ps.first, ps.second, "",
-                              "Ground-truth labels of the source frame (frame " +
-                                  r->value("source_frame", json(0)).dump() + ")."};
+                              "Source frame " + r->value("source_frame", json(0)).dump() + "."};
         written.push_back(write_back_figure(figure_path(out_dir, "back", who), moved(f->body, C),
-                                            moved(f->source, C), render::View::back, who, style));
+                                            moved(f->source, C), render::View::back, who, style,
+                                            true));
         body_drawn = true;
       }
       const FigureLabel label{
