@@ -32,10 +32,11 @@ double non_negative(const ArgParser& parser, const std::string& name, double fal
 
 int cmd_compare(const Args& args) {
   const gate::Tolerances defaults;
-  ArgParser parser("compare",
-                   "--baseline A.json --current B.json [--rmse-abs-mm X] [--rmse-rel R] "
-                   "[--speed-rel S] [--speed-reference VARIANT|none] [--format md|json]\n"
-                   "Exit 0: nothing regressed; 1: a regression; 2: unusable input.");
+  ArgParser parser(
+      "compare",
+      "--baseline A.json --current B.json [--rmse-abs-mm X] [--rmse-rel R] "
+      "[--speed-rel S] [--speed-reference VARIANT|calibration|none] [--format md|json]\n"
+      "Exit 0: nothing regressed; 1: a regression; 2: unusable input.");
   parser.option("baseline", "results.json of the baseline (e.g. reports/baseline/results.json)",
                 true);
   parser.option("current", "results.json to check, of the same suite", true);
@@ -48,7 +49,9 @@ int cmd_compare(const Args& args) {
   parser.option("speed-rel", "speed tolerance, share of the baseline speed ratio, default " +
                                  std::to_string(defaults.speed_rel).substr(0, 4));
   parser.option("speed-reference", "variant whose runtime divides the others' (default " +
-                                       defaults.speed_reference + "; none: absolute seconds)");
+                                       defaults.speed_reference +
+                                       "); calibration: meta.calibration.median_s; none: "
+                                       "absolute seconds");
   parser.option("format", "md (default) or json");
   if (!parser.parse(args)) return 0;
 

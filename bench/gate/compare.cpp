@@ -266,6 +266,18 @@ Value ratio(const Value& runtime, const Value& reference) {
   return *runtime / *reference;
 }
 
+// meta.calibration.median_s: the fixed workload of calibration.hpp, timed by the same process.
+Value calibration_seconds(const json& results, const std::string& file) {
+  const json calibration = results.at("meta").value("calibration", json::object());
+  const Value seconds = calibration.is_object() ? number(calibration, "median_s") : std::nullopt;
+  if (!seconds || *seconds <= 0) {
+    throw std::invalid_argument(file +
+                                ": meta.calibration.median_s: missing (this results file "
+                                "has no calibration timing; use --speed-reference VARIANT)");
+  }
+  return seconds;
+}
+
 }  // namespace
 
 const char* verdict_name(Verdict verdict) {
@@ -306,13 +318,18 @@ Comparison compare_results(const json& baseline, const json& current, const Tole
   check_same_cells(b_map, c_map, bf, cf);
 
   const bool relative = tol.speed_reference != "none";
+  const bool calibrated = tol.speed_reference == "calibration";
   const auto require_reference = [&](const std::vector<Cell>& cells, const std::string& file) {
     if (has_variant(cells, tol.speed_reference)) return;
     throw std::invalid_argument(file + ": the speed reference variant '" + tol.speed_reference +
                                 "' is not in the suite (pass --speed-reference VARIANT, or none "
                                 "for absolute seconds on one machine)");
   };
-  if (relative) {
+  Value b_calibration, c_calibration;
+  if (calibrated) {
+    b_calibration = calibration_seconds(baseline, bf);
+    c_calibration = calibration_seconds(current, cf);
+  } else if (relative) {
     require_reference(b_cells, bf);
     require_reference(c_cells, cf);
   }
@@ -329,7 +346,10 @@ Comparison compare_results(const json& baseline, const json& current, const Tole
       cell.rows.push_back(speed_row("runtime_s", bt, ct, 4, tol));
     } else {
       cell.rows.push_back(info_row("runtime_s", bt, ct, 4, " s"));
-      if (b.key.variant == tol.speed_reference) {
+      if (calibrated) {
+        cell.rows.push_back(
+            speed_row("speed_ratio", ratio(bt, b_calibration), ratio(ct, c_calibration), 3, tol));
+      } else if (b.key.variant == tol.speed_reference) {
         MetricRow row = info_row("speed_ratio", 1.0, 1.0, 3, "");
         row.note = "the speed reference";
         cell.rows.push_back(row);

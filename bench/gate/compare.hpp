@@ -18,8 +18,9 @@ struct Tolerances {
   /// The speed ratio (median runtime / the reference's median runtime on the same sequence and
   /// protocol, in the same file) regressed when it grew by more than this share.
   double speed_rel = 0.40;
-  /// The variant whose runtime divides every other's; "none" compares absolute seconds (only
-  /// meaningful on one machine).
+  /// The variant whose runtime divides every other's on the same sequence and protocol;
+  /// "calibration": meta.calibration.median_s (calibration.hpp) divides every runtime; "none":
+  /// absolute seconds (only meaningful on one machine).
   std::string speed_reference = "icp";
 };
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "bench/gate/calibration.hpp"
 #include "bench/gate/compare.hpp"
 #include "bench/gate/render.hpp"
 #include "bench/gate/results_file.hpp"
@@ -307,6 +308,37 @@ TEST(GateCompare, MissingSpeedReferenceIsUnusable) {
   Tolerances tol;
   tol.speed_reference = "gicp";
   EXPECT_THROW(compare_results(results, results, tol, "A.json", "B.json"), std::invalid_argument);
+}
+
+TEST(GateCompare, CalibrationReferenceGatesEveryVariant) {
+  json baseline = make_results();
+  baseline["meta"]["calibration"] = {{"median_s", 0.03}};
+  json current = baseline;
+  current["meta"]["calibration"]["median_s"] = 0.06;  // a machine twice as slow...
+  for (json& run : current["runs"]) run["runtime_s"] = run["runtime_s"].get<double>() * 2.0;
+  edit_cell(current, "icp", "tilt", "pair",  // ...and icp itself 3x slower on top
+            [](json& run) { run["runtime_s"] = run["runtime_s"].get<double>() * 3.0; });
+  Tolerances tol;
+  tol.speed_reference = "calibration";
+  const Comparison c = compare(baseline, current, tol);
+  EXPECT_EQ(c.regressions(), 1);
+  const MetricRow& speed = row_of(c, "icp", "tilt", "pair", "speed_ratio");
+  EXPECT_EQ(speed.verdict, Verdict::kRegressed);
+  EXPECT_NEAR(*speed.baseline, 0.105 / 0.03, 1e-12);
+  EXPECT_NEAR(*speed.current / *speed.baseline, 3.0, 1e-12);
+  // A file without a calibration timing cannot be compared that way.
+  EXPECT_THROW(compare(make_results(), current, tol), std::invalid_argument);
+}
+
+TEST(GateCalibration, FixedWorkDeterministicChecksum) {
+  const CalibrationResult a = run_calibration(2), b = run_calibration(1);
+  EXPECT_EQ(a.checksum, b.checksum);
+  EXPECT_NE(a.checksum, 0u);
+  EXPECT_EQ(a.repeats, 2);
+  EXPECT_GT(a.median_s, 0.0);
+  EXPECT_LE(a.min_s, a.median_s);
+  EXPECT_LE(a.median_s, a.max_s);
+  EXPECT_THROW(run_calibration(0), std::invalid_argument);
 }
 
 TEST(GateResultsFile, BadFilesAreRejectedWithTheirName) {
