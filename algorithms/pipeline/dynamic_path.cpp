@@ -22,16 +22,21 @@ DynamicPath::DynamicPath(Backend& backend, const DynamicPathSettings& settings,
       settings_(settings),
       preset_(std::move(preset_camera)),
       path_(preset_),
+      first_(back0),
       reference_(std::move(back0)) {
   if (reference_.points.empty()) throw std::invalid_argument("DynamicPath: frame 0 has no back");
 }
 
 FrameUpdate DynamicPath::update(const Cloud& back) {
   FrameUpdate u;
-  const Eigen::Isometry3d guess = settings_.warm_start ? last_step_ : Eigen::Isometry3d::Identity();
+  const Cloud& source = settings_.chain ? reference_ : first_;
+  Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
+  if (settings_.warm_start) guess = settings_.chain ? last_step_ : last_step_ * T_total_;
   // Eq. (20): the reference back (source) onto the new one (target): T_{m,ref}.
-  u.registration = backend_.align(reference_, back, guess);
-  u.T_step = u.registration.T_target_source;
+  u.registration = backend_.align(source, back, guess);
+  // The step relative to the last accepted frame, whichever the source was.
+  u.T_step = settings_.chain ? u.registration.T_target_source
+                             : u.registration.T_target_source * T_total_.inverse();
 
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& p : reference_.points) centroid += p.cast<double>();
@@ -49,7 +54,7 @@ FrameUpdate DynamicPath::update(const Cloud& back) {
     u.status = msg.str();
   } else {
     // Eqs. (21)-(23): chain and move the preset path.
-    T_total_ = u.T_step * T_total_;
+    T_total_ = u.T_step * T_total_;  // (chain = false: = the registration's T_{m,0})
     last_step_ = u.T_step;
     path_ = transform_path(preset_, T_total_);
     reference_ = back;

@@ -18,6 +18,9 @@ struct DynamicPathSettings {
   double max_step_m = 0.05;  ///< [m] largest accepted move of the back's centroid per step
   double max_step_rotation_deg = 15.0;  ///< [deg] largest accepted rotation per step
   bool warm_start = true;               ///< guess = the last accepted step (else identity)
+  /// true: the paper's chain, each frame onto the last accepted one (Eqs. 20-23); false: each
+  /// frame onto frame 0 (no accumulated drift; the guess is the last accepted T_total).
+  bool chain = true;
 };
 
 struct FrameUpdate {
@@ -46,6 +49,7 @@ class DynamicPath {
   DynamicPathSettings settings_;
   std::vector<PathPoint> preset_;
   std::vector<PathPoint> path_;
+  Cloud first_;      // frame 0's back
   Cloud reference_;  // the last accepted frame's back
   Eigen::Isometry3d T_total_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d last_step_ = Eigen::Isometry3d::Identity();

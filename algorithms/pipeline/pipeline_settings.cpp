@@ -16,6 +16,8 @@ SettingsTable pipeline_settings_table(ScenePipelineSettings& s) {
   t.add("preprocess.outlier_window_px", &p.outlier_window_px, "",
         "organized k-NN window half-size");
   t.add("preprocess.seat_removal", &p.seat_removal, "delete what the empty-chair capture has");
+  t.add("preprocess.seat_removal_first", &p.seat_removal_first,
+        "seat removal before Eq. (2) (false: the paper's order)");
   t.add("preprocess.background_tolerance_m", &p.background_tolerance_m, "m",
         "seat removal depth margin");
   SegmentationSettings& g = s.segmentation;
@@ -47,6 +49,7 @@ SettingsTable pipeline_settings_table(ScenePipelineSettings& s) {
   t.add("dynamic.max_step_rotation_deg", &d.max_step_rotation_deg, "deg",
         "largest accepted rotation per step");
   t.add("dynamic.warm_start", &d.warm_start, "guess = the last accepted step");
+  t.add("dynamic.chain", &d.chain, "register onto the last frame (paper) or onto frame 0 (false)");
   t.add("error.normal_tolerance_m", &s.error.normal_tolerance_m, "m", "bristle length");
   t.add("error.tangential_tolerance_m", &s.error.tangential_tolerance_m, "m", "brush radius");
   t.add("frame_step", &s.frame_step, "", "use every n-th frame (the last always)");

@@ -156,16 +156,19 @@ PreprocessResult preprocess(const PointTable& frame, const PointTable* backgroun
   r.n_pass = static_cast<int>(kept.size());
   r.pass_s = seconds_since(t0);
 
+  const bool seat = settings.seat_removal && background != nullptr && background->size() > 0;
+  auto remove_seat = [&] {
+    const auto t = Clock::now();
+    if (seat) kept = remove_background(frame, kept, *background, settings);
+    r.seat_s = seconds_since(t);
+  };
+  if (settings.seat_removal_first) remove_seat();
   const auto t1 = Clock::now();
   if (settings.outlier_removal) kept = statistical_filter(frame, kept, settings);
   r.n_inliers = static_cast<int>(kept.size());
   r.outlier_s = seconds_since(t1);
-
-  const auto t2 = Clock::now();
-  if (settings.seat_removal && background != nullptr && background->size() > 0)
-    kept = remove_background(frame, kept, *background, settings);
+  if (!settings.seat_removal_first) remove_seat();
   r.n_body = static_cast<int>(kept.size());
-  r.seat_s = seconds_since(t2);
 
   r.indices = std::move(kept);
   r.total_s = seconds_since(t0);

@@ -30,13 +30,16 @@ struct PreprocessSettings {
   // Seat removal: a point overlapping the empty-chair capture is background.
   bool seat_removal = true;
   double background_tolerance_m = 0.02;  ///< [m] depth margin (organized) / distance (unorganized)
+  /// Remove the seat before Eq. (2) (false: the paper's order). The filter then sees body points
+  /// only, so its mu and sigma describe the body, and it has about a third less work.
+  bool seat_removal_first = true;
 };
 
 struct PreprocessResult {
   std::vector<int> indices;  ///< indices into frame.xyz of P_body, ascending
   int n_valid = 0;           ///< finite points of P1
   int n_pass = 0;            ///< |P2|
-  int n_inliers = 0;         ///< |P3|
+  int n_inliers = 0;         ///< points after Eq. (2)
   int n_body = 0;            ///< |P_body|
   double pass_s = 0.0, outlier_s = 0.0, seat_s = 0.0, total_s = 0.0;  ///< [s]
 };

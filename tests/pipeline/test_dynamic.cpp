@@ -107,5 +107,22 @@ TEST(DynamicPath, FailuresAndJumpsDoNotMoveThePath) {
   EXPECT_TRUE(dyn.T_total().isApprox(A * A, 1e-12));
 }
 
+TEST(DynamicPath, RegisteringOntoFrameZeroUsesTheTransformAsItIs) {
+  ScriptedBackend backend;
+  const Eigen::Isometry3d A = motion(2.0, {0, 1, 0}, {0.005, 0, 0.002});  // T_{1,0}
+  const Eigen::Isometry3d B = motion(3.0, {1, 0, 1}, {0.004, 0.004, 0});  // T_{2,0}
+  backend.script = {ok_result(A), ok_result(B)};
+  DynamicPathSettings s;
+  s.chain = false;
+  DynamicPath dyn(backend, s, preset(), back_cloud());
+  ASSERT_TRUE(dyn.update(back_cloud()).moved);
+  const FrameUpdate u = dyn.update(back_cloud());
+  ASSERT_TRUE(u.moved);
+  EXPECT_TRUE(u.T_total.isApprox(B, 1e-12));
+  EXPECT_TRUE(u.T_step.isApprox(B * A.inverse(), 1e-12));  // relative to the last frame
+  EXPECT_TRUE(backend.guesses[1].isApprox(A * A, 1e-12));  // constant velocity from frame 0
+  EXPECT_NEAR((dyn.path()[2].position - B * preset()[2].position).norm(), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace bathbench

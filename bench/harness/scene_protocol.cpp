@@ -1,0 +1,117 @@
+#include "bench/harness/scene_protocol.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "algorithms/pipeline/scene_pipeline.hpp"
+
+namespace bathbench::harness {
+namespace {
+
+using nlohmann::json;
+
+void put_path_error(json& r, const PathError& e) {
+  r["path_rmse_mm"] = e.rmse_m * 1e3;
+  r["path_max_mm"] = e.max_m * 1e3;
+  r["path_normal_rmse_mm"] = e.normal_rmse_m * 1e3;
+  r["path_normal_max_mm"] = e.normal_max_m * 1e3;
+  r["path_tangential_rmse_mm"] = e.tangential_rmse_m * 1e3;
+  r["path_tangential_max_mm"] = e.tangential_max_m * 1e3;
+  r["path_within_tolerance"] = e.within_share;
+  r["path_points_scored"] = e.n_points;
+}
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "–";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << v;
+  return out.str();
+}
+
+double get(const json& r, const char* key) {
+  return r.contains(key) && r[key].is_number() ? r[key].get<double>() : NAN;
+}
+
+}  // namespace
+
+std::vector<json> run_scene(const ProtocolContext& c) {
+  ScenePipelineSettings settings;  // the paper's pipeline with bathbench's defaults, bow path
+  std::vector<json> records;
+  for (int r = 0; r < c.repeats; ++r) {
+    if (c.stop_requested()) return records;
+    const auto start = std::chrono::steady_clock::now();
+    const SceneRun run = run_scene_pipeline(c.sequence, c.backend, settings);
+    const double runtime_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    json record = c.base;
+    record["repeat"] = r;
+    record["source_frame"] = 0;
+    record["target_frame"] = run.frames.empty() ? 0 : run.frames.back().index;
+    record["path"] = path_pattern_name(settings.path.pattern);
+    record["region"] = region_name(settings.path.region);
+    record["status"] = run.status;
+    record["converged"] = run.ok && run.n_flagged == 0;
+    record["runtime_s"] = runtime_s;
+    record["frames"] = run.frames.size();
+    record["frames_flagged"] = run.n_flagged;
+    record["path_points"] = run.preset.points.size();
+    record["seg_precision"] = run.segmentation.precision;
+    record["seg_recall"] = run.segmentation.recall;
+    record["seg_iou"] = run.segmentation.iou;
+    put_path_error(record, run.path_error);
+    json latency = json::array(), within = json::array(), normal_max = json::array();
+    for (const SceneFrame& f : run.frames) {
+      latency.push_back(f.total_s);
+      within.push_back(f.path_error.within_share);
+      normal_max.push_back(f.path_error.normal_max_m * 1e3);
+    }
+    record["frame_latency_s"] = latency;
+    record["frame_path_within_tolerance"] = within;
+    record["frame_path_normal_max_mm"] = normal_max;
+    records.push_back(record);
+    c.tick("scene " + std::to_string(r + 1) + "/" + std::to_string(c.repeats));
+  }
+  return records;
+}
+
+Table path_table(const json& results) {
+  // Mean over subjects and repeats of each (posture, variant) cell.
+  std::map<std::pair<std::string, std::string>, std::vector<const json*>> cells;
+  for (const json& r : results.at("runs"))
+    if (r.value("protocol", "") == "scene")
+      cells[{r.value("posture", ""), r.value("variant", r.value("backend", ""))}].push_back(&r);
+  const char* keys[] = {"seg_iou",
+                        "path_rmse_mm",
+                        "path_max_mm",
+                        "path_normal_max_mm",
+                        "path_tangential_max_mm",
+                        "path_within_tolerance"};
+  Table t;
+  t.markdown =
+      "# Table 3: path error of the scene protocol (bow path, mean over subjects)\n\n"
+      "Brush tolerance: 12 mm along the skin normal (bristles), 37.5 mm tangential (head "
+      "radius).\n\n| posture | variant | seg IoU | path RMSE [mm] | max [mm] | normal max [mm] | "
+      "tangential max [mm] | within tolerance [%] |\n|---|---|---|---|---|---|---|---|\n";
+  t.csv =
+      "posture,variant,subjects_and_repeats,seg_iou,path_rmse_mm,path_max_mm,"
+      "path_normal_max_mm,path_tangential_max_mm,path_within_tolerance\n";
+  for (const auto& [cell, runs] : cells) {
+    double v[6] = {0, 0, 0, 0, 0, 0};
+    for (int k = 0; k < 6; ++k) {
+      for (const json* r : runs) v[k] += get(*r, keys[k]);
+      v[k] /= static_cast<double>(runs.size());
+    }
+    t.markdown += "| " + cell.first + " | " + cell.second + " | " + fixed(v[0], 3) + " | " +
+                  fixed(v[1], 2) + " | " + fixed(v[2], 2) + " | " + fixed(v[3], 2) + " | " +
+                  fixed(v[4], 2) + " | " + fixed(100.0 * v[5], 1) + " |\n";
+    t.csv += cell.first + "," + cell.second + "," + std::to_string(runs.size());
+    for (double x : v) t.csv += "," + (std::isfinite(x) ? fixed(x, 6) : std::string());
+    t.csv += "\n";
+  }
+  return t;
+}
+
+}  // namespace bathbench::harness
