@@ -1,5 +1,5 @@
 #pragma once
-// A small SequenceSource for the harness tests: a bumpy 40 x 30 cm sheet in front of the camera
+// A small SequenceSource for the harness tests: a bumpy 20 x 16 cm sheet in front of the camera
 // that moves rigidly from frame to frame and, when `bend_m` > 0, also bends (not rigid). Points
 // are the sheet sampled at seeded barycentric coordinates plus seeded noise; every 10th point
 // is labelled body (3), one point is NaN, so that the harness has something to filter.
@@ -18,7 +18,7 @@ struct FakeMotion {
   Eigen::Vector3d total_translation_m = Eigen::Vector3d(0.015, -0.01, 0.02);
   double bend_m = 0.0;  // z displacement at the sheet's edge in the last frame
   double noise_m = 0.0005;
-  int samples_per_triangle = 2;
+  int samples_per_triangle = 10;
   uint64_t seed = 7;
 };
 
@@ -36,11 +36,11 @@ class FakeSequence final : public SequenceSource {
     info_.T_chair_camera.linear() = R;
     info_.T_chair_camera.translation() = Eigen::Vector3d(0.0, 0.5, 0.86);
     for (int i = 0; i < motion.frames; ++i) info_.frame_times_s.push_back(i / 15.0);
-    const int nx = 21, ny = 16;
+    const int nx = 11, ny = 9;
     for (int y = 0; y < ny; ++y) {
       for (int x = 0; x < nx; ++x) {
-        const double px = -0.2 + 0.4 * x / (nx - 1), py = -0.15 + 0.3 * y / (ny - 1);
-        const double pz = 0.85 + 0.03 * std::sin(9.0 * px) * std::cos(7.0 * py) + 0.2 * px * px;
+        const double px = -0.1 + 0.2 * x / (nx - 1), py = -0.08 + 0.16 * y / (ny - 1);
+        const double pz = 0.85 + 0.015 * std::sin(32.0 * px) * std::cos(26.0 * py) + 0.4 * px * px;
         base_.vertices.emplace_back(float(px), float(py), float(pz));
       }
     }
@@ -65,7 +65,7 @@ class FakeSequence final : public SequenceSource {
     Mesh out = base_;
     for (auto& v : out.vertices) {
       Eigen::Vector3d p = v.cast<double>();
-      p.z() += s * motion_.bend_m * (p.x() / 0.2) * (p.x() / 0.2);
+      p.z() += s * motion_.bend_m * (p.x() / 0.1) * (p.x() / 0.1);
       v = (T * p).cast<float>();
     }
     return out;

@@ -29,12 +29,13 @@ std::unique_ptr<SequenceSource> open_fake(const SequenceSpec& spec) {
   return std::make_unique<test::FakeSequence>(motion);
 }
 
-Suite fake_suite(const std::string& sequences_json, const std::string& protocols = R"(["pair"])") {
-  const json j =
-      json::parse(R"({"format": "bathbench.suite/1", "name": "fake", "repeats": 2,
-      "warmup": 1, "protocols": )" +
-                  protocols + R"(, "sequences": )" + sequences_json + R"(, "variants": ["icp"]})");
-  return parse_suite(j, "fake_suite.json", "out");
+Suite fake_suite(const std::string& sequences_json, const std::string& protocols = R"(["pair"])",
+                 int warmup = 0) {
+  const std::string text = R"({"format": "bathbench.suite/1", "name": "fake", "repeats": 2, )"
+                           R"("variants": ["icp"], "warmup": )" +
+                           std::to_string(warmup) + R"(, "protocols": )" + protocols +
+                           R"(, "sequences": )" + sequences_json + "}";
+  return parse_suite(json::parse(text), "fake_suite.json", "out");
 }
 
 RunOptions quiet() {
@@ -63,7 +64,7 @@ json without_times(const json& j) {
 
 TEST(Run, PairAndTrackRecordsCarryEveryField) {
   const Suite suite =
-      fake_suite(R"([{"scenario": "fake", "set": {"frames": 4}}])", R"(["pair", "track"])");
+      fake_suite(R"([{"scenario": "fake", "set": {"frames": 4}}])", R"(["pair", "track"])", 1);
   const RunOutcome outcome = run_suite(suite, quiet(), open_fake);
   EXPECT_FALSE(outcome.interrupted);
   const json& results = outcome.results;
