@@ -19,7 +19,7 @@ target_include_directories(bathbench_harness PUBLIC ${PROJECT_SOURCE_DIR}
 target_link_libraries(bathbench_harness
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE bathbench_warnings)
-foreach(lib bathbench_io bathbench_sequence bathbench_registration)
+foreach(lib bathbench_io bathbench_sequence bathbench_registration bathbench_report)
   if(TARGET ${lib})
     target_link_libraries(bathbench_harness PUBLIC ${lib})
   endif()
