@@ -13,7 +13,7 @@ function(bathbench_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area io synthetic sequence registration pipeline harness render gate cli)
+foreach(area io synthetic sequence registration variants pipeline harness render gate cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

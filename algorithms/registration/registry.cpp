@@ -9,6 +9,14 @@ std::unique_ptr<Backend> make_paper_backend();
 std::unique_ptr<Backend> make_3dcs_icp_backend();
 std::unique_ptr<Backend> make_standard_cf_backend();
 std::unique_ptr<Backend> make_icp_backend();
+std::unique_ptr<Backend> make_fast_track_backend();
+std::unique_ptr<Backend> make_pcl_p2plane_backend();
+std::unique_ptr<Backend> make_pcl_gicp_backend();
+std::unique_ptr<Backend> make_pcl_ndt_backend();
+std::unique_ptr<Backend> make_o3d_ransac_icp_backend();
+std::unique_ptr<Backend> make_o3d_fgr_icp_backend();
+std::unique_ptr<Backend> make_o3d_p2plane_backend();
+std::unique_ptr<Backend> make_regional_backend();
 
 const std::vector<BackendEntry>& register_all() {
   static const std::vector<BackendEntry> entries = {
@@ -16,6 +24,14 @@ const std::vector<BackendEntry>& register_all() {
       {"3dcs_icp", make_3dcs_icp_backend},
       {"standard_cf", make_standard_cf_backend},
       {"icp", make_icp_backend},
+      {"fast_track", make_fast_track_backend},
+      {"pcl_p2plane", make_pcl_p2plane_backend},
+      {"pcl_gicp", make_pcl_gicp_backend},
+      {"pcl_ndt", make_pcl_ndt_backend},
+      {"o3d_ransac_icp", make_o3d_ransac_icp_backend},
+      {"o3d_fgr_icp", make_o3d_fgr_icp_backend},
+      {"o3d_p2plane", make_o3d_p2plane_backend},
+      {"regional", make_regional_backend},
   };
   return entries;
 }

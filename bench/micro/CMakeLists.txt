@@ -8,3 +8,12 @@ add_executable(bench_stages bench_stages.cpp)
 target_link_libraries(bench_stages PRIVATE bathbench_registration bathbench_patch bathbench_pcl
                                            benchmark::benchmark bathbench_warnings)
 set_source_files_properties(bench_stages.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+
+# Variants (issue 8): the new backends and fast_track's per-frame time (CPU time).
+if(TARGET bathbench_sequence)
+  add_executable(bench_variants bench_variants.cpp)
+  target_link_libraries(bench_variants PRIVATE bathbench_registration bathbench_patch
+                                               bathbench_sequence benchmark::benchmark
+                                               bathbench_warnings)
+  target_compile_definitions(bench_variants PRIVATE BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,250 @@
+// `fast_track`: bathbench's real-time tracker (issue 8). The source is reduced to voxel centroids
+// (6 mm), the target goes into a voxel hash of local planes (10/20/40 mm cells, one pass, no
+// kd-tree), and point-to-plane Gauss-Newton with a Geman-McClure kernel runs coarse to fine.
+// While tracking, the fine levels alone run from the warm start, and the coarse stage (the
+// coarse levels from several starts: the guess, the guess moved onto the target's centroid, and
+// a principal-axes alignment) runs only when that fit is poor. Single-threaded, deterministic.
+#include <Eigen/Eigenvalues>
+#include <stdexcept>
+
+#include "algorithms/registration/fast_track_icp.hpp"
+#include "algorithms/registration/registry.hpp"
+#include "algorithms/registration/stopwatch.hpp"
+
+namespace bathbench {
+namespace {
+
+constexpr std::size_t kMinPoints = 30;
+
+struct FastTrackSettings {
+  /// [m] source voxel edge. 6 mm keeps ~5k of a 40 x 50 cm back and averages its noise.
+  double source_voxel_m = 0.006;
+  /// Every k-th finite target point goes into the plane map: a D455 back has ~40k points, and
+  /// a 30 mm plane block still holds hundreds at k = 2.
+  int target_stride = 1;
+  VoxelPlaneMapSettings map;  ///< 10 mm finest cells: ~60 D455 points per plane at 0.86 m
+  PlaneIcpSettings icp;
+  int coarse_points = 800;         ///< source points the coarse levels use (a regular stride)
+  double inlier_m = 0.003;         ///< [m] a point within this of its plane counts for the fitness
+  double min_overlap = 0.3;        ///< below this share of inliers the result is not converged
+  bool global_step = true;         ///< coarse stage: also try centroid and principal-axes starts
+  bool track_skip_coarse = true;   ///< from a non-identity guess try the fine levels first
+  int track_levels = 2;            ///< levels that skip path runs (finest first)
+  double track_min_overlap = 0.7;  ///< the skip is taken when the overlap reaches this...
+  double track_max_fitness_m = 0.002;  ///< [m] ...and the fitness is at most this
+};
+
+Points finite_points(const Cloud& cloud, const char* role, int stride = 1) {
+  Points out;
+  out.reserve(cloud.points.size() / static_cast<std::size_t>(stride) + 1);
+  int k = 0;
+  for (const auto& p : cloud.points) {
+    if (p.allFinite() && k++ % stride == 0) out.push_back(p);
+  }
+  if (out.size() < kMinPoints) {
+    throw std::invalid_argument(std::string(role) + " cloud has " + std::to_string(out.size()) +
+                                " finite points; at least " + std::to_string(kMinPoints) +
+                                " are needed");
+  }
+  return out;
+}
+
+Points strided(const Points& points, int wanted) {
+  const std::size_t stride =
+      std::max<std::size_t>(1, points.size() / static_cast<std::size_t>(std::max(wanted, 1)));
+  Points out;
+  for (std::size_t i = 0; i < points.size(); i += stride) out.push_back(points[i]);
+  return out;
+}
+
+void centroid_covariance(const Points& points, Eigen::Vector3d& c, Eigen::Matrix3d& cov) {
+  const Eigen::Vector3d ref = points.front().cast<double>();
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p.cast<double>() - ref;
+    s += d;
+    ss.noalias() += d * d.transpose();
+  }
+  const double n = static_cast<double>(points.size());
+  c = ref + s / n;
+  cov = ss / n - (s / n) * (s / n).transpose();
+}
+
+// Principal axes of source onto those of the target; of the four proper sign choices the one
+// nearest the guess's rotation (a back does not turn over between frames).
+Eigen::Isometry3d principal_axes_start(const Points& source, const VoxelPlaneMap& map,
+                                       const Eigen::Isometry3d& guess) {
+  Eigen::Vector3d cs;
+  Eigen::Matrix3d covs;
+  centroid_covariance(source, cs, covs);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(covs), et(map.covariance());
+  const Eigen::Matrix3d Vs = es.eigenvectors(), Vt = et.eigenvectors();
+  Eigen::Matrix3d best = guess.linear();
+  double best_trace = -10.0;
+  for (int flips = 0; flips < 8; ++flips) {
+    const Eigen::Vector3d d((flips & 1) ? -1.0 : 1.0, (flips & 2) ? -1.0 : 1.0,
+                            (flips & 4) ? -1.0 : 1.0);
+    const Eigen::Matrix3d R = Vt * d.asDiagonal() * Vs.transpose();
+    if (R.determinant() < 0.0) continue;
+    const double trace = (guess.linear().transpose() * R).trace();
+    if (trace > best_trace) {
+      best_trace = trace;
+      best = R;
+    }
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = best;
+  T.translation() = map.centroid() - best * cs;
+  return T;
+}
+
+Eigen::Isometry3d centroid_start(const Points& source, const VoxelPlaneMap& map,
+                                 const Eigen::Isometry3d& guess) {
+  Eigen::Vector3d cs;
+  Eigen::Matrix3d covs;
+  centroid_covariance(source, cs, covs);
+  Eigen::Isometry3d T = guess;
+  T.translation() += map.centroid() - guess * cs;
+  return T;
+}
+
+// A truncated quadratic: rewards both overlap and precision, so a start that slid along the
+// back scores below one that locked on.
+double score_of(const Points& source, const VoxelPlaneMap& map, const Eigen::Isometry3d& T,
+                double inlier_m) {
+  const PlaneFit fit = evaluate_fit(source, map, 0, T, inlier_m);
+  const double ratio = fit.rmse_m / inlier_m;
+  return fit.inliers * (1.0 - ratio * ratio);
+}
+
+class FastTrackBackend final : public Backend {
+ public:
+  FastTrackBackend() {
+    table_.add("source_voxel_m", &s_.source_voxel_m, "m",
+               "source voxel edge (centroids); 6 mm keeps ~5k points of a back");
+    table_.add("target_stride", &s_.target_stride, "",
+               "every k-th finite target point builds the plane map (1 = all)");
+    table_.add("cell_m", &s_.map.cell_m, "m",
+               "edge of the finest target plane cells; 10 mm holds ~60 D455 points at 0.86 m");
+    table_.add("levels", &s_.map.levels, "",
+               "plane levels, cells of cell_m * 2^k; 3 (10/20/40 mm) reach ~2 cm");
+    table_.add("min_points_per_cell", &s_.map.min_points, "", "a cell with fewer has no plane");
+    table_.add("planarity", &s_.map.planarity, "",
+               "a cell's plane needs lambda_min <= planarity * lambda_mid");
+    table_.add("max_iterations", &s_.icp.max_iterations, "", "Gauss-Newton steps per level");
+    table_.add("kernel_fraction", &s_.icp.kernel_fraction, "",
+               "Geman-McClure scale as a fraction of the level's cell edge");
+    table_.add("min_kernel_m", &s_.icp.min_kernel_m, "m",
+               "smallest Geman-McClure scale (about twice the sensor noise)");
+    table_.add("translation_epsilon_m", &s_.icp.translation_epsilon_m, "m",
+               "a level stops when a step moves less than this and turns less than the next");
+    table_.add("rotation_epsilon_rad", &s_.icp.rotation_epsilon_rad, "rad",
+               "a level stops when a step turns less than this and moves less than the last");
+    table_.add("coarse_points", &s_.coarse_points, "", "source points of the coarse levels");
+    table_.add("inlier_m", &s_.inlier_m, "m",
+               "point-to-plane distance within which a point counts for fitness and overlap");
+    table_.add("min_overlap", &s_.min_overlap, "",
+               "share of source inliers below which the result is reported not converged");
+    table_.add("global_step", &s_.global_step,
+               "coarse stage also starts from the centroids and the principal axes");
+    table_.add("track_skip_coarse", &s_.track_skip_coarse,
+               "from a non-identity guess run track_levels alone first and skip the coarse "
+               "stage when that fit is good");
+    table_.add("track_levels", &s_.track_levels, "", "levels (finest first) of the skip path");
+    table_.add("track_min_overlap", &s_.track_min_overlap, "",
+               "the skip needs at least this share of source inliers");
+    table_.add("track_max_fitness_m", &s_.track_max_fitness_m, "m",
+               "the skip needs a fitness of at most this");
+  }
+  std::string name() const override { return "fast_track"; }
+  std::string label() const override { return "fast_track (ours)"; }
+  std::string description() const override {
+    return "bathbench's real-time tracker: 6 mm source voxels, a voxel hash of target planes "
+           "(10/20/40 mm), point-to-plane Gauss-Newton with a Geman-McClure kernel; from a warm "
+           "start only the fine levels run, the coarse stage (guess, centroid and principal-axes "
+           "starts) only when that fit is poor. One thread, deterministic.";
+  }
+  SettingsTable& settings() override { return table_; }
+
+  RegistrationResult align(const Cloud& source, const Cloud& target,
+                           const Eigen::Isometry3d& T_guess) override {
+    Stopwatch total;
+    Stopwatch watch;
+    RegistrationResult result;
+    const Points src_all = finite_points(source, "source");
+    if (s_.track_levels < 1 || s_.target_stride < 1) {
+      throw std::invalid_argument("fast_track: track_levels and target_stride must be >= 1");
+    }
+    const Points tgt = finite_points(target, "target", s_.target_stride);
+    const Points src = voxel_centroids(src_all, s_.source_voxel_m);
+    result.stages.downsample_s = watch.lap();
+    const VoxelPlaneMap map(tgt, target.sensor_origin, s_.map);
+    result.stages.normals_s = watch.lap();
+    result.n_source = static_cast<int>(src.size());
+    result.n_target = static_cast<int>(tgt.size());
+    const int finest_coarse = map.levels() > 1 ? 1 : 0;
+
+    Eigen::Isometry3d start = T_guess;
+    bool skipped = false;
+    if (s_.track_skip_coarse && !T_guess.isApprox(Eigen::Isometry3d::Identity())) {
+      const int top = std::min(s_.track_levels, map.levels()) - 1;
+      const auto quick = plane_icp(src, map, top, 0, T_guess, s_.icp);
+      const PlaneFit fit = evaluate_fit(src, map, 0, quick.T_target_source, s_.inlier_m);
+      result.stages.fine_s = watch.lap();
+      if (quick.converged && fit.overlap >= s_.track_min_overlap &&
+          fit.rmse_m <= s_.track_max_fitness_m) {
+        skipped = true;
+        finish(result, quick, fit);
+      }
+    }
+    if (!skipped) {
+      const Points coarse_src = strided(src, s_.coarse_points);
+      std::vector<Eigen::Isometry3d> starts = {T_guess};
+      if (s_.global_step) {
+        starts.push_back(centroid_start(src, map, T_guess));
+        starts.push_back(principal_axes_start(src, map, T_guess));
+      }
+      double best_score = -1e300;
+      for (const auto& candidate : starts) {
+        const auto coarse =
+            plane_icp(coarse_src, map, map.levels() - 1, finest_coarse, candidate, s_.icp);
+        const double score = score_of(coarse_src, map, coarse.T_target_source, s_.inlier_m);
+        if (score > best_score) {
+          best_score = score;
+          start = coarse.T_target_source;
+        }
+      }
+      result.stages.coarse_s = watch.lap();
+      const auto fine = plane_icp(src, map, 0, 0, start, s_.icp);
+      const PlaneFit fit = evaluate_fit(src, map, 0, fine.T_target_source, s_.inlier_m);
+      result.stages.fine_s += watch.lap();
+      finish(result, fine, fit);
+    }
+    result.stages.total_s = total.seconds();
+    return result;
+  }
+
+ private:
+  void finish(RegistrationResult& result, const PlaneIcpResult& icp, const PlaneFit& fit) const {
+    result.T_target_source = icp.T_target_source;
+    result.iterations += icp.iterations;
+    result.fitness_m = fit.rmse_m;
+    result.converged = icp.converged && fit.overlap >= s_.min_overlap;
+    result.status = result.converged ? "ok"
+                    : icp.converged
+                        ? "overlap " + std::to_string(fit.overlap) + " below min_overlap"
+                        : "Gauss-Newton hit max_iterations";
+  }
+
+  FastTrackSettings s_;
+  SettingsTable table_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_fast_track_backend() {
+  return std::make_unique<FastTrackBackend>();
+}
+
+}  // namespace bathbench
