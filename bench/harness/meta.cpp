@@ -81,8 +81,8 @@ nlohmann::json collect_meta(const MetaInput& in) {
 }
 
 bool is_time_field(const std::string& key) {
-  return key == "date" || key == "runtime_s" || key == "stages_s" || key == "latency_median_s" ||
-         key == "latency_p95_s" || key == "frame_latency_s";
+  return key == "date" || key == "runtime_s" || key == "cpu_s" || key == "stages_s" ||
+         key == "latency_median_s" || key == "latency_p95_s" || key == "frame_latency_s";
 }
 
 }  // namespace bathbench::harness

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
 namespace bathbench::harness {
@@ -12,6 +13,12 @@ using nlohmann::json;
 
 json number_or_null(double value) {
   return std::isfinite(value) ? json(value) : json(nullptr);
+}
+
+double process_cpu_s() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 double median(std::vector<double> values) {
@@ -58,6 +65,7 @@ void put_failure(json& record, const std::string& status) {
   record["converged"] = false;
   record["T_target_source"] = nullptr;
   record["runtime_s"] = nullptr;
+  record["cpu_s"] = nullptr;
   record["stages_s"] = nullptr;
   for (const char* key : {"rmse_mm", "rmse_x_mm", "rmse_y_mm", "rmse_z_mm", "floor_rmse_mm",
                           "rot_err_deg", "trans_err_mm", "nn_rmse_mm"}) {
@@ -98,6 +106,7 @@ Cloud input_cloud(const PointTable& frame) {
 TimedAlign timed_align(Backend& backend, const Cloud& source, const Cloud& target,
                        const Eigen::Isometry3d& T_guess) {
   TimedAlign out;
+  const double cpu_start = process_cpu_s();
   const auto start = std::chrono::steady_clock::now();
   try {
     out.result = backend.align(source, target, T_guess);
@@ -106,6 +115,7 @@ TimedAlign timed_align(Backend& backend, const Cloud& source, const Cloud& targe
     out.error = e.what();
   }
   out.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.cpu_s = process_cpu_s() - cpu_start;
   return out;
 }
 
@@ -170,6 +180,7 @@ std::vector<json> run_pair(const ProtocolContext& c) {
       record["converged"] = run.result.converged;
       record["T_target_source"] = transform_json(run.result.T_target_source);
       record["runtime_s"] = run.runtime_s;
+      record["cpu_s"] = run.cpu_s;
       record["stages_s"] = stages_json(run.result.stages, run.runtime_s);
       record["iterations"] = run.result.iterations;
       put_metrics(record, evaluate_pair(truth, run.result.T_target_source, info.T_chair_camera,
@@ -214,6 +225,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
     Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
     StageTimes stage_sum;
     std::vector<double> latency, frame_rmse;
+    double cpu_s = 0.0;
     std::vector<int> frame_index;
     std::string status = "ok";
     bool converged = true;
@@ -243,6 +255,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
       T_k_0 = increment * T_k_0;
       guess = increment;
       latency.push_back(run.runtime_s);
+      cpu_s += run.cpu_s;
       frame_index.push_back(index[k]);
       frame_rmse.push_back(evaluate_pair(truth[k], T_k_0, info.T_chair_camera, {}, {}).rmse_mm);
     }
@@ -255,6 +268,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
     record["frames_failed"] = failed;
     record["T_target_source"] = transform_json(T_k_0);
     record["runtime_s"] = total_s;
+    record["cpu_s"] = cpu_s;
     record["stages_s"] = stages_json(stage_sum, total_s);
     record["latency_median_s"] = median(latency);
     record["latency_p95_s"] = percentile(latency, 0.95);

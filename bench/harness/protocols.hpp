@@ -51,6 +51,7 @@ struct TimedAlign {
   bool ok = false;         ///< false when align() threw
   std::string error;       ///< what it threw
   double runtime_s = 0.0;  ///< wall time of the align() call
+  double cpu_s = 0.0;      ///< CPU time of the process (all threads) during it
 };
 /// One align() call timed with a steady clock; an exception becomes ok = false.
 TimedAlign timed_align(Backend& backend, const Cloud& source, const Cloud& target,

@@ -122,6 +122,16 @@ View make_view(const json& results, const std::string& protocol) {
     }
     view.cells[{posture, variant}].push_back(&run);
   }
+  // Columns in the suite's order (meta.variants), whatever order the shards came in.
+  const json order = results.value("meta", json::object()).value("variants", json::array());
+  const auto rank = [&](const Column& c) {
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      if (order[i] == c.variant) return i;
+    }
+    return order.size();
+  };
+  std::stable_sort(view.columns.begin(), view.columns.end(),
+                   [&](const Column& a, const Column& b) { return rank(a) < rank(b); });
   for (const auto& p : kPaperPostures) {
     for (const auto& c : view.columns) {
       if (view.cells.count({p, c.variant})) {
@@ -218,6 +228,7 @@ Table runtime_table(const json& results) {
   md << "\n";
 
   std::map<std::string, Values> medians;  // variant -> per-posture medians
+  std::map<std::string, std::map<std::string, double>> by_posture;  // variant -> posture -> median
   for (const auto& posture : view.postures) {
     md << "| " << posture_title(posture) << " |";
     for (const auto& c : view.columns) {
@@ -234,6 +245,7 @@ Table runtime_table(const json& results) {
       } else {
         const double m = median(t);
         medians[c.variant].push_back(m);
+        by_posture[c.variant][posture] = m;
         md << " " << fixed(m, 3) << " [" << fixed(*std::min_element(t.begin(), t.end()), 3) << "–"
            << fixed(*std::max_element(t.begin(), t.end()), 3) << "] |";
       }
@@ -265,18 +277,25 @@ Table runtime_table(const json& results) {
         << csv_number(have ? std::optional<double>(average[c.variant]) : std::nullopt) << ",,,,,"
         << csv_number(paper) << "\n";
   }
-  md << "\n\nThe average row is the mean of the posture rows, as in the paper.\n";
+  md << "\n\nThe average row is the mean of the posture rows, as in the paper. The reductions "
+        "compare the averages over the postures both methods have: 1 − t_paper / t_other.\n";
 
   const Column* ours = find_column(view, "paper");
   const std::pair<const char*, double> rivals[] = {{"3dcs_icp", kPaperReductionVs3dcs},
                                                    {"standard_cf", kPaperReductionVsStandard}};
   for (const auto& [backend, paper_share] : rivals) {
     const Column* other = find_column(view, backend);
-    if (ours == nullptr || other == nullptr || !average.count(ours->variant) ||
-        !average.count(other->variant)) {
-      continue;
+    if (ours == nullptr || other == nullptr) continue;
+    // Over the postures both have (all of them in a complete run), as the paper's averages.
+    Values mine, theirs;
+    for (const auto& [posture, t] : by_posture[ours->variant]) {
+      const auto it = by_posture[other->variant].find(posture);
+      if (it == by_posture[other->variant].end()) continue;
+      mine.push_back(t);
+      theirs.push_back(it->second);
     }
-    const double share = 100.0 * (1.0 - average[ours->variant] / average[other->variant]);
+    if (mine.empty()) continue;
+    const double share = 100.0 * (1.0 - mean(mine) / mean(theirs));
     md << "\nReduction of the average time of " << column_title(*ours) << " against "
        << column_title(*other) << ": **" << fixed(share, 2)
        << " %** (paper: " << fixed(paper_share, 2) << " %).\n";

@@ -79,6 +79,20 @@ TEST(Tables, RuntimeTableHasMediansRangesAverageAndReductions) {
       contains(t.csv, "reduction_vs_3dcs_icp,paper,paper,\"This paper's algorithm\",75,,,,,66.18"));
 }
 
+TEST(Tables, ColumnsFollowTheSuiteOrderAndReductionsUseCommonPostures) {
+  json r = results();
+  r["meta"]["variants"] = {"3dcs_icp", "paper"};
+  r["runs"].push_back(run("paper", "twist", "s1", 0.5, 1.0));  // 3dcs_icp has no twist
+  const Table t = runtime_table(r);
+  SCOPED_TRACE(t.markdown);
+  EXPECT_TRUE(
+      contains(t.markdown, "| posture | 3Dcs-ICP (s) | paper (s) | This paper's algorithm (s) |"));
+  // The average row has twist, (2.5 + 1.5 + 0.5) / 3 = 1.5; the reduction uses tilt and arch
+  // only: 1 - 2 / 8 = 75 %.
+  EXPECT_TRUE(contains(t.markdown, "| 1.500 | 1.424 |"));
+  EXPECT_TRUE(contains(t.markdown, "**75.00 %** (paper: 66.18 %)"));
+}
+
 TEST(Tables, RmseTableAveragesSubjectsAndShowsThePaperBesideItsAlgorithm) {
   const Table t = rmse_table(results());
   SCOPED_TRACE(t.markdown);
