@@ -32,6 +32,10 @@ struct FastTrackSettings {
   int track_levels = 2;            ///< levels that skip path runs (finest first)
   double track_min_overlap = 0.7;  ///< the skip is taken when the overlap reaches this...
   double track_max_fitness_m = 0.002;  ///< [m] ...and the fitness is at most this
+  /// [m] a non-rigid back leaves Gauss-Newton stepping back and forth between cells; steps
+  /// shorter than this (and turns shorter than this / 0.1 m) at the iteration cap count as
+  /// converged.
+  double settled_step_m = 1e-4;
 };
 
 Points finite_points(const Cloud& cloud, const char* role, int stride = 1) {
@@ -148,6 +152,9 @@ class FastTrackBackend final : public Backend {
                "share of source inliers below which the result is reported not converged");
     table_.add("global_step", &s_.global_step,
                "coarse stage also starts from the centroids and the principal axes");
+    table_.add("settled_step_m", &s_.settled_step_m, "m",
+               "at the iteration cap, a last step shorter than this (and a turn shorter than "
+               "this / 0.1 m) still counts as converged (a non-rigid back never stops exactly)");
     table_.add("track_skip_coarse", &s_.track_skip_coarse,
                "from a non-identity guess run track_levels alone first and skip the coarse "
                "stage when that fit is good");
@@ -192,7 +199,7 @@ class FastTrackBackend final : public Backend {
       const auto quick = plane_icp(src, map, top, 0, T_guess, s_.icp);
       const PlaneFit fit = evaluate_fit(src, map, 0, quick.T_target_source, s_.inlier_m);
       result.stages.fine_s = watch.lap();
-      if (quick.converged && fit.overlap >= s_.track_min_overlap &&
+      if (settled(quick) && fit.overlap >= s_.track_min_overlap &&
           fit.rmse_m <= s_.track_max_fitness_m) {
         skipped = true;
         finish(result, quick, fit);
@@ -226,15 +233,18 @@ class FastTrackBackend final : public Backend {
   }
 
  private:
+  bool settled(const PlaneIcpResult& icp) const {
+    return icp.converged ||
+           (icp.last_step_m < s_.settled_step_m && icp.last_step_rad < 10.0 * s_.settled_step_m);
+  }
   void finish(RegistrationResult& result, const PlaneIcpResult& icp, const PlaneFit& fit) const {
     result.T_target_source = icp.T_target_source;
     result.iterations += icp.iterations;
     result.fitness_m = fit.rmse_m;
-    result.converged = icp.converged && fit.overlap >= s_.min_overlap;
+    result.converged = settled(icp) && fit.overlap >= s_.min_overlap;
     result.status = result.converged ? "ok"
-                    : icp.converged
-                        ? "overlap " + std::to_string(fit.overlap) + " below min_overlap"
-                        : "Gauss-Newton hit max_iterations";
+                    : settled(icp) ? "overlap " + std::to_string(fit.overlap) + " below min_overlap"
+                                   : "Gauss-Newton hit max_iterations";
   }
 
   FastTrackSettings s_;

@@ -42,13 +42,13 @@ Eigen::Vector3d centroid_of(const Points& points) {
 // One level; returns true when the epsilons stopped it.
 bool run_level(const Points& source, const Eigen::Vector3d& source_centroid,
                const VoxelPlaneMap& map, int level, const Eigen::Isometry3d& start,
-               const PlaneIcpSettings& s, Eigen::Isometry3d& T, int& iterations) {
+               const PlaneIcpSettings& s, Eigen::Isometry3d& T, PlaneIcpResult& result) {
   const double cell = map.cell_m(level);
   const double kernel = std::max(s.kernel_fraction * cell, s.min_kernel_m);
   const double k2 = kernel * kernel;
   const double max_residual = 0.5 * cell;
   for (int it = 0; it < s.max_iterations; ++it) {
-    ++iterations;
+    ++result.iterations;
     Matrix6d H = Matrix6d::Zero();
     Vector6d g = Vector6d::Zero();
     double weight_sum = 0.0;
@@ -84,6 +84,8 @@ bool run_level(const Points& source, const Eigen::Vector3d& source_centroid,
     const Vector6d x = Hf.ldlt().solve(-g);
     if (!x.allFinite()) return false;
     T = step_about(c, x) * T;
+    result.last_step_rad = x.head<3>().norm();
+    result.last_step_m = x.tail<3>().norm();
     if (x.head<3>().norm() < s.rotation_epsilon_rad &&
         x.tail<3>().norm() < s.translation_epsilon_m) {
       return true;
@@ -100,8 +102,9 @@ PlaneIcpResult plane_icp(const Points& source, const VoxelPlaneMap& map, int coa
   result.T_target_source = start;
   const Eigen::Vector3d centroid = centroid_of(source);
   for (int level = coarsest; level >= finest; --level) {
-    result.converged = run_level(source, centroid, map, level, start, settings,
-                                 result.T_target_source, result.iterations);
+    Eigen::Isometry3d T = result.T_target_source;
+    result.converged = run_level(source, centroid, map, level, start, settings, T, result);
+    result.T_target_source = T;
   }
   return result;
 }

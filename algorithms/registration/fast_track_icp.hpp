@@ -28,8 +28,10 @@ struct PlaneFit {
 
 struct PlaneIcpResult {
   Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
-  bool converged = false;  ///< the last level stopped by the epsilons
-  int iterations = 0;      ///< summed over the levels
+  bool converged = false;      ///< the last level stopped by the epsilons
+  int iterations = 0;          ///< summed over the levels
+  double last_step_m = 0.0;    ///< [m] translation of the last step (about the centroid)
+  double last_step_rad = 0.0;  ///< [rad] rotation of the last step
 };
 
 /// Runs the levels from `coarsest` down to `finest` (inclusive), starting at `start`.

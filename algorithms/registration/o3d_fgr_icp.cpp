@@ -41,7 +41,9 @@ struct O3dFgrIcpSettings {
   bool track_skip_coarse = true;    ///< from a non-identity guess try ICP alone first...
   double track_max_correspondence_m = 0.01;  ///< [m] ...with this cut-off...
   double track_min_overlap = 0.7;            ///< ...and keep it with this overlap...
-  double track_max_fitness_m = 0.002;        ///< [m] ...and at most this fitness
+  /// [m] ...and at most this inlier RMSE (Open3D measures it point to point: ~2.6 mm between
+  /// two 5 mm voxel clouds of one surface)
+  double track_max_fitness_m = 0.004;
   int seed = 1;     ///< seeds Open3D's global generator (utility::random::Seed)
   int threads = 1;  ///< Open3D's OpenMP threads; 1 keeps the coarse stage deterministic
 };

@@ -40,7 +40,7 @@ double smoothstep(double x) {  // 0 below -1, 1 above 1, C1 in between
 class RegionalBackend final : public Backend, public LocalMotion {
  public:
   RegionalBackend() : global_(make_fast_track_backend()) {
-    s_.icp.prior_weight = 0.1;
+    s_.icp.prior_weight = 0.01;  // measured: 0.1 holds the quadrants too close to the global fit
     table_.add("source_voxel_m", &s_.source_voxel_m, "m", "source voxel edge of the regions");
     table_.add("cell_m", &s_.map.cell_m, "m", "finest target plane cell of the regions");
     table_.add("levels", &s_.map.levels, "", "plane levels of the regional refinement");

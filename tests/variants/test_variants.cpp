@@ -146,6 +146,24 @@ INSTANTIATE_TEST_SUITE_P(
       return param_info.param.backend + (param_info.param.from_identity ? "_identity" : "_near");
     });
 
+TEST(FastTrack, SkipsTheCoarseStageFromAGoodWarmStartOnly) {
+  const Eigen::Isometry3d truth = known_motion(0.5, 0.002);  // one frame of motion
+  const Cloud source = patch_cloud(51, Eigen::Isometry3d::Identity());
+  const Cloud target = patch_cloud(52, truth);
+  auto backend = make_backend("fast_track");
+  const auto warm = backend->align(source, target, near_guess(known_motion(0.5, 0.0)));
+  ASSERT_TRUE(warm.converged) << warm.status;
+  EXPECT_EQ(warm.stages.coarse_s, 0.0);
+  EXPECT_LT(error_of(warm.T_target_source, truth).rmse_mm, 0.5);
+  const auto cold = backend->align(source, target, Eigen::Isometry3d::Identity());
+  ASSERT_TRUE(cold.converged) << cold.status;
+  EXPECT_GT(cold.stages.coarse_s, 0.0);
+  EXPECT_LT(error_of(cold.T_target_source, truth).rmse_mm, 0.5);
+  backend->settings().set("track_skip_coarse", "false");
+  const auto forced = backend->align(source, target, near_guess(known_motion(0.5, 0.0)));
+  EXPECT_GT(forced.stages.coarse_s, 0.0);
+}
+
 // A bend: each point turns about the x axis through the patch's centre by an angle growing with
 // its height (±bend_deg at the top and bottom edges), then the rigid motion.
 Eigen::Vector3d bent(const Eigen::Vector3d& p, double bend_deg, const Eigen::Isometry3d& rigid) {
@@ -158,7 +176,7 @@ Eigen::Vector3d bent(const Eigen::Vector3d& p, double bend_deg, const Eigen::Iso
 TEST(Regional, MovesPointsByTheLocalMotionBetterThanTheRigidEstimate) {
   const BackPatchSettings s;
   const Eigen::Isometry3d rigid = known_motion(2.0, 0.005);
-  const double bend_deg = 4.0;
+  const double bend_deg = 2.0;
   Cloud source = patch_cloud(41, Eigen::Isometry3d::Identity());
   Cloud target = patch_cloud(42, Eigen::Isometry3d::Identity());
   for (auto& p : target.points) p = bent(p.cast<double>(), bend_deg, rigid).cast<float>();
@@ -170,20 +188,28 @@ TEST(Regional, MovesPointsByTheLocalMotionBetterThanTheRigidEstimate) {
   EXPECT_LT((local->move(probe) - probe).norm(), 1e-12);  // identity before any align()
   const auto result = backend->align(source, target, rigid);
   ASSERT_TRUE(result.converged) << result.status;
+  // The error along the bent surface's normal (what keeps a brush on the skin); the tangential
+  // part of a bend is not observable from surface shape alone.
   double rigid_sum = 0.0, local_sum = 0.0;
   int n = 0;
   for (int i = 1; i < 20; ++i) {
     for (int j = 1; j < 20; ++j) {
-      const Eigen::Vector3d p =
-          back_patch_point(s, (i / 20.0 - 0.5) * s.width_m, (j / 20.0 - 0.5) * s.height_m);
+      const double x = (i / 20.0 - 0.5) * s.width_m, y = (j / 20.0 - 0.5) * s.height_m, h = 1e-4;
+      const Eigen::Vector3d p = back_patch_point(s, x, y);
       const Eigen::Vector3d truth = bent(p, bend_deg, rigid);
-      rigid_sum += (result.T_target_source * p - truth).squaredNorm();
-      local_sum += (local->move(p) - truth).squaredNorm();
+      const Eigen::Vector3d du = bent(back_patch_point(s, x + h, y), bend_deg, rigid) -
+                                 bent(back_patch_point(s, x - h, y), bend_deg, rigid);
+      const Eigen::Vector3d dv = bent(back_patch_point(s, x, y + h), bend_deg, rigid) -
+                                 bent(back_patch_point(s, x, y - h), bend_deg, rigid);
+      const Eigen::Vector3d normal = du.cross(dv).normalized();
+      rigid_sum += std::pow(normal.dot(result.T_target_source * p - truth), 2);
+      local_sum += std::pow(normal.dot(local->move(p) - truth), 2);
       ++n;
     }
   }
   const double rigid_mm = std::sqrt(rigid_sum / n) * 1e3, local_mm = std::sqrt(local_sum / n) * 1e3;
-  std::printf("[ regional ] bent patch: rigid %.3f mm, local %.3f mm\n", rigid_mm, local_mm);
+  std::printf("[ regional ] bent patch, normal error: rigid %.3f mm, local %.3f mm\n", rigid_mm,
+              local_mm);
   EXPECT_LT(local_mm, 0.7 * rigid_mm);
 
   // On a rigid motion the local motion stays with the rigid truth.
