@@ -156,12 +156,9 @@ RegistrationResult align_coarse_fine(const Cloud& source, const Cloud& target,
         stages::sac_ia<stages::ShapeContextCloud>(src_keys, src_f, tgt_keys, tgt_f, guess, s.sac);
   }
   result.stages.coarse_s = watch.lap();
-  if (!coarse.converged) {
-    result.status = "SAC-IA found no hypothesis";
-    result.T_target_source = to_isometry(coarse.T_target_source);
-    result.stages.total_s = total.seconds();
-    return result;
-  }
+  // PCL's SAC-IA scores a non-identity guess first and reports "not converged" when no
+  // hypothesis beats it; its result is then the guess itself, which the fine stage refines (the
+  // warm-started track protocol hits this on small frame-to-frame motions).
   run_fine(src, tgt, to_isometry(coarse.T_target_source), s, result);
   result.stages.total_s = total.seconds();
   return result;
