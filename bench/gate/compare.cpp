@@ -47,12 +47,14 @@ Value number(const json& run, const char* key) {
   return std::isfinite(v) ? Value(v) : std::nullopt;
 }
 
-// Median over the cell's successful repeats of a field (or of a function of the run).
+// Median over the cell's repeats that have the value (a field, or a function of the run). A
+// repeat whose status is not ok may still have one (a track with a failed frame keeps its
+// accumulated error and time), and it is compared too: status and success rate judge the
+// failure, the numbers what it costs.
 template <typename F>
 Value median_of(const Cell& cell, F field) {
   std::vector<double> values;
   for (const json& run : cell.runs) {
-    if (!is_ok(run)) continue;
     if (const Value v = field(run)) values.push_back(*v);
   }
   return median(values);
@@ -75,7 +77,7 @@ MetricRow accuracy_row(const std::string& metric, const Value& b, const Value& c
   if (b && !c) {
     row.verdict = Verdict::kRegressed;
     row.change = "lost";
-    row.note = "no value now (no successful repeat, or the metric is gone)";
+    row.note = "no value now (every repeat failed, or the metric is gone)";
     return row;
   }
   if (!b) {
@@ -114,7 +116,7 @@ MetricRow speed_row(const std::string& metric, const Value& b, const Value& c, i
                 Verdict::kPass, ""};
   if (!b || !c || *b <= 0) {
     row.verdict = Verdict::kInfo;
-    row.note = "no successful repeat on one side (see status)";
+    row.note = "no time on one side (see status)";
     return row;
   }
   const double factor = *c / *b;
@@ -232,11 +234,32 @@ CellMap index_cells(const std::vector<Cell>& cells) {
   return map;
 }
 
+std::set<int> repeats_of(const Cell& cell) {
+  std::set<int> repeats;
+  for (const json& run : cell.runs) repeats.insert(run.at("repeat").get<int>());
+  return repeats;
+}
+
+// Cells on one side only, and (when both files ran the same number of repeats) repeats of a
+// cell on one side only.
 void check_same_cells(const CellMap& b, const CellMap& c, const std::string& bf,
-                      const std::string& cf) {
+                      const std::string& cf, bool same_repeats) {
   std::vector<std::string> only_b, only_c;
+  const auto missing_repeats = [&](const Cell& from, const Cell& in,
+                                   std::vector<std::string>& out) {
+    const std::set<int> there = repeats_of(in);
+    for (int r : repeats_of(from)) {
+      if (!there.count(r)) out.push_back(from.key.text() + " | repeat " + std::to_string(r));
+    }
+  };
   for (const auto& [key, cell] : b) {
-    if (!c.count(key)) only_b.push_back(key.text());
+    const auto it = c.find(key);
+    if (it == c.end()) {
+      only_b.push_back(key.text());
+    } else if (same_repeats) {
+      missing_repeats(*cell, *it->second, only_b);
+      missing_repeats(*it->second, *cell, only_c);
+    }
   }
   for (const auto& [key, cell] : c) {
     if (!b.count(key)) only_c.push_back(key.text());
@@ -315,7 +338,10 @@ Comparison compare_results(const json& baseline, const json& current, const Tole
   check_same_suite(baseline, current, bf, cf);
   const std::vector<Cell> b_cells = group_cells(baseline), c_cells = group_cells(current);
   const CellMap b_map = index_cells(b_cells), c_map = index_cells(c_cells);
-  check_same_cells(b_map, c_map, bf, cf);
+  // With different repeat counts (`run --repeats`), the medians are still comparable.
+  const bool same_repeats =
+      baseline.at("meta").value("repeats", json()) == current.at("meta").value("repeats", json());
+  check_same_cells(b_map, c_map, bf, cf, same_repeats);
 
   const bool relative = tol.speed_reference != "none";
   const bool calibrated = tol.speed_reference == "calibration";

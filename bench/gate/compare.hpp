@@ -17,7 +17,7 @@ struct Tolerances {
   double rmse_rel = 0.10;     ///< share of the baseline value
   /// The speed ratio (median runtime / the reference's median runtime on the same sequence and
   /// protocol, in the same file) regressed when it grew by more than this share.
-  double speed_rel = 0.40;
+  double speed_rel = 3.0;  // measured spread 2.24 (bench/gate/README.md) plus margin
   /// The variant whose runtime divides every other's on the same sequence and protocol;
   /// "calibration": meta.calibration.median_s (calibration.hpp) divides every runtime; "none":
   /// absolute seconds (only meaningful on one machine).

@@ -10,61 +10,12 @@
 #include "bench/gate/compare.hpp"
 #include "bench/gate/render.hpp"
 #include "bench/gate/results_file.hpp"
+#include "tests/gate/fixture.hpp"
 
 namespace bathbench::gate {
 namespace {
 
 using nlohmann::json;
-
-// A results file of a small suite: {icp, paper} x {tilt (generated), twist (recorded)} x
-// {pair, track} x 2 repeats, with made-up but plausible numbers.
-json make_results() {
-  json runs = json::array();
-  int cell = 0;
-  for (const std::string sequence : {"tilt", "twist"}) {
-    for (const std::string protocol : {"pair", "track"}) {
-      for (const std::string variant : {"icp", "paper"}) {
-        for (int repeat = 0; repeat < 2; ++repeat) {
-          const double rmse = variant == "icp" ? 6.0 : 3.0;
-          runs.push_back({{"cell", cell},
-                          {"backend", variant},
-                          {"variant", variant},
-                          {"scenario", sequence},
-                          {"subject", "s1"},
-                          {"posture", sequence},
-                          {"protocol", protocol},
-                          {"repeat", repeat},
-                          {"status", "ok"},
-                          {"converged", true},
-                          {"runtime_s", (variant == "icp" ? 0.10 : 0.50) + 0.01 * repeat},
-                          {"rmse_mm", rmse},
-                          {"rmse_x_mm", rmse / 2},
-                          {"rmse_y_mm", rmse / 3},
-                          {"rmse_z_mm", rmse / 4},
-                          {"floor_rmse_mm", 1.5},
-                          {"rot_err_deg", 0.5},
-                          {"trans_err_mm", 2.0},
-                          {"nn_rmse_mm", 1.0}});
-        }
-        ++cell;
-      }
-    }
-  }
-  const json suite = {{"format", "bathbench.suite/1"},
-                      {"name", "smoke"},
-                      {"repeats", 2},
-                      {"threads", 1},
-                      {"protocols", {"pair", "track"}},
-                      {"sequence_set", {{"frames", 4}}},
-                      {"variants", {"icp", "paper"}}};
-  return {{"format", "bathbench.results/1"},
-          {"meta",
-           {{"git_revision", "0123456789abcdef"},
-            {"threads", 1},
-            {"complete", true},
-            {"suite", {{"file", "smoke.json"}, {"name", "smoke"}, {"content", suite}}}}},
-          {"runs", runs}};
-}
 
 Comparison compare(const json& baseline, const json& current, const Tolerances& tol = {}) {
   check_results(baseline, "A.json");
@@ -177,7 +128,9 @@ TEST(GateCompare, VariantSlowedThreeTimesFailsTheSpeedCheck) {
   json current = baseline;
   edit_cell(current, "paper", "tilt", "pair",
             [](json& run) { run["runtime_s"] = run["runtime_s"].get<double>() * 3.0; });
-  const Comparison c = compare(baseline, current);
+  Tolerances tol;
+  tol.speed_rel = 0.4;  // a quiet machine's tolerance; the default (3.0) is this one's noise
+  const Comparison c = compare(baseline, current, tol);
   EXPECT_EQ(c.regressions(), 1);
   const MetricRow& speed = row_of(c, "paper", "tilt", "pair", "speed_ratio");
   EXPECT_EQ(speed.verdict, Verdict::kRegressed);
@@ -194,6 +147,7 @@ TEST(GateCompare, WholeMachineThreeTimesSlowerPasses) {
   // The same files in absolute seconds: every cell slowed.
   Tolerances absolute;
   absolute.speed_reference = "none";
+  absolute.speed_rel = 0.4;
   EXPECT_EQ(compare(baseline, current, absolute).regressions(), 8);
 }
 
@@ -283,6 +237,18 @@ TEST(GateCompare, MissingRunIsUnusableAndNamed) {
       << reverse;
 }
 
+TEST(GateCompare, MissingRepeatIsUnusableUnlessTheRepeatCountsDiffer) {
+  const json baseline = make_results();
+  json current = baseline;
+  current["runs"].erase(current["runs"].begin() + 3);  // paper tilt pair, repeat 1
+  const std::string message = unusable_message(baseline, current);
+  EXPECT_NE(message.find("in A.json but not in B.json:\n  paper | tilt/s1/tilt | pair | repeat 1"),
+            std::string::npos)
+      << message;
+  current["meta"]["repeats"] = 1;  // as `run --repeats 1` records it
+  EXPECT_EQ(compare(baseline, current).regressions(), 0);
+}
+
 TEST(GateCompare, DifferentSuitesAreUnusable) {
   const json baseline = make_results();
   json renamed = baseline;
@@ -320,6 +286,7 @@ TEST(GateCompare, CalibrationReferenceGatesEveryVariant) {
             [](json& run) { run["runtime_s"] = run["runtime_s"].get<double>() * 3.0; });
   Tolerances tol;
   tol.speed_reference = "calibration";
+  tol.speed_rel = 0.4;
   const Comparison c = compare(baseline, current, tol);
   EXPECT_EQ(c.regressions(), 1);
   const MetricRow& speed = row_of(c, "icp", "tilt", "pair", "speed_ratio");

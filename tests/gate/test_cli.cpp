@@ -1,0 +1,93 @@
+// `bathbench compare` as CI calls it: the built binary's exit codes (0 pass, 1 regression,
+// 2 unusable input) and its table, on hand-made results files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tests/gate/fixture.hpp"
+
+namespace bathbench::gate {
+namespace {
+
+using nlohmann::json;
+
+const std::string kBinary = std::string(BATHBENCH_BINARY_DIR) + "/bin/bathbench";
+
+std::string scratch(const std::string& name) {
+  return ::testing::TempDir() + "gate_cli_" + std::to_string(::getpid()) + "_" + name;
+}
+
+std::string write(const std::string& name, const json& content) {
+  const std::string path = scratch(name);
+  std::ofstream(path) << content.dump(1);
+  return path;
+}
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome run(const std::string& arguments) {
+  const std::string log = scratch("log.txt");
+  const int status =
+      std::system((kBinary + " compare " + arguments + " > " + log + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+TEST(GateCli, ExitCodes) {
+  const json baseline = make_results();
+  const std::string a = write("a.json", baseline);
+
+  Outcome same = run("--baseline " + a + " --current " + a);
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_NE(same.output.find("PASS"), std::string::npos);
+  EXPECT_NE(same.output.find("| paper | tilt/s1/tilt | pair | speed_ratio |"), std::string::npos)
+      << same.output;
+
+  json worse = baseline;
+  for (json& run : worse["runs"]) run["rmse_mm"] = run["rmse_mm"].get<double>() * 1.5;
+  Outcome regressed = run("--baseline " + a + " --current " + write("worse.json", worse));
+  EXPECT_EQ(regressed.exit_code, 1) << regressed.output;
+  EXPECT_NE(regressed.output.find("**REGRESSED**"), std::string::npos);
+  // Loose enough tolerances let it pass.
+  EXPECT_EQ(run("--baseline " + a + " --current " + scratch("worse.json") +
+                " --rmse-abs-mm 5 --format json")
+                .exit_code,
+            0);
+
+  json missing = baseline;
+  missing["runs"].erase(missing["runs"].begin());
+  Outcome unusable = run("--baseline " + a + " --current " + write("missing.json", missing));
+  EXPECT_EQ(unusable.exit_code, 2) << unusable.output;
+  EXPECT_NE(unusable.output.find("runs missing"), std::string::npos);
+  EXPECT_NE(unusable.output.find("icp | tilt/s1/tilt | pair | repeat 0"), std::string::npos)
+      << unusable.output;
+
+  json other = baseline;
+  other["meta"]["suite"]["name"] = "variants";
+  EXPECT_EQ(run("--baseline " + a + " --current " + write("other.json", other)).exit_code, 2);
+  EXPECT_EQ(run("--baseline " + a + " --current " + scratch("no_such.json")).exit_code, 2);
+  EXPECT_EQ(run("--baseline " + a + " --current " + a + " --speed-rel -1").exit_code, 2);
+  EXPECT_EQ(run("--baseline " + a).exit_code, 2);  // --current missing
+}
+
+TEST(GateCli, JsonFormat) {
+  const std::string a = write("a.json", make_results());
+  const Outcome out = run("--baseline " + a + " --current " + a + " --format json");
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const json report = json::parse(out.output);
+  EXPECT_EQ(report["format"], "bathbench.compare/1");
+  EXPECT_EQ(report["regressed"], false);
+  EXPECT_EQ(report["cells"].size(), 8u);
+}
+
+}  // namespace
+}  // namespace bathbench::gate
