@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config git
-          libpcl-dev libopen3d-dev libeigen3-dev nlohmann-json3-dev
+          libpcl-dev pcl-tools libopen3d-dev libeigen3-dev nlohmann-json3-dev
           libosmesa6-dev libpng-dev libbenchmark-dev libgtest-dev)
 
 missing=()
