@@ -14,6 +14,7 @@ double seconds_since(Clock::time_point t0) {
 
 // One frame through Sections 2.1 and 3.1: the back in the camera frame and chair frame.
 struct FrameBack {
+  std::vector<Eigen::Vector3f> body_chair;
   Cloud back_camera;
   std::vector<Eigen::Vector3f> back_chair;
   std::vector<int8_t> quadrant;
@@ -41,6 +42,7 @@ FrameBack extract_back(const PointTable& frame, const PointTable* background,
   record.landmarks = seg.landmarks;
 
   FrameBack out;
+  out.body_chair = body_chair;
   for (std::size_t k = 0; k < pre.indices.size(); ++k) {
     if (!seg.back[k]) continue;
     out.back_indices.push_back(pre.indices[k]);
@@ -98,6 +100,10 @@ SceneRun run_scene_pipeline(const SequenceSource& sequence, Backend& backend,
     run.status = "frame " + std::to_string(first.index) + ": " + first.segmentation_status;
     return run;
   }
+  run.snapshot.body0 = std::move(back0.body_chair);
+  run.snapshot.back0 = back0.back_chair;
+  run.snapshot.quadrant0 = back0.quadrant;
+  run.snapshot.back_last = back0.back_chair;
   run.preset =
       plan_bathing_path(back0.back_chair, back0.quadrant, T_chair_camera.translation(), s.path);
   if (!run.preset.ok) {
@@ -128,7 +134,8 @@ SceneRun run_scene_pipeline(const SequenceSource& sequence, Backend& backend,
     const auto t0 = Clock::now();
     rec.index = indices[k];
     rec.t_s = info.frame_times_s.empty() ? 0.0 : info.frame_times_s[indices[k]];
-    const FrameBack back = extract_back(sequence.frame(indices[k]), bg, T_chair_camera, s, rec);
+    FrameBack back = extract_back(sequence.frame(indices[k]), bg, T_chair_camera, s, rec);
+    if (!back.back_chair.empty()) run.snapshot.back_last = std::move(back.back_chair);
     if (rec.segmentation_status != "ok" || back.back_camera.points.size() < 100) {
       rec.update.status = "segmentation: " + rec.segmentation_status;
       rec.update.T_total = dynamic.T_total();

@@ -46,6 +46,14 @@ struct SceneFrame {
   double preprocess_s = 0.0, segmentation_s = 0.0, registration_s = 0.0, total_s = 0.0;
 };
 
+/// What the figures of a run need (Figures 5, 9 and 13), chair frame C, metres.
+struct SceneSnapshot {
+  std::vector<Eigen::Vector3f> body0;      ///< frame 0 after preprocessing (Section 2.1)
+  std::vector<Eigen::Vector3f> back0;      ///< frame 0's recognised back (Section 3.1)
+  std::vector<int8_t> quadrant0;           ///< the region of every back0 point (regions.hpp)
+  std::vector<Eigen::Vector3f> back_last;  ///< the last visited frame's recognised back
+};
+
 struct SceneRun {
   bool ok = false;
   std::string status;
@@ -54,6 +62,7 @@ struct SceneRun {
   SegmentationScore segmentation;  ///< pooled over the frames with truth
   PathError path_error;            ///< pooled over the frames with meshes
   int n_flagged = 0;
+  SceneSnapshot snapshot;
 };
 
 using SceneProgress = std::function<void(int done, int total)>;

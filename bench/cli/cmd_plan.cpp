@@ -15,6 +15,7 @@
 #include "algorithms/pipeline/scene_pipeline.hpp"
 #include "algorithms/registration/registry.hpp"
 #include "bench/cli/arg_parser.hpp"
+#include "bench/harness/scene_figures.hpp"
 #include "datasets/io/atomic_file.hpp"
 #include "datasets/sequence/sequence_folder.hpp"
 #include "datasets/sequence/synthetic_sequence.hpp"
@@ -23,10 +24,6 @@ namespace bathbench::cli {
 namespace {
 
 using nlohmann::json;
-
-json number(double v) {
-  return std::isfinite(v) ? json(v) : json(nullptr);
-}
 
 json mm(const Eigen::Vector3d& p) {
   return {p.x() * 1e3, p.y() * 1e3, p.z() * 1e3};
@@ -210,6 +207,7 @@ int cmd_plan(const Args& args) {
   parser.repeated("pipeline", "pipeline setting key=value (e.g. frame_step=3, path.zeta_m=0.01)");
   parser.option("robot", "file with T_robot_camera: 16 numbers, 4x4 row-major, metres");
   parser.option("out", "output folder", true);
+  parser.flag("no-images", "skip the Figure 5, 9 and 13 analogues under DIR/images/");
   if (!parser.parse(args)) return 0;
 
   const bool has_seq = parser.has("sequence"), has_scn = parser.has("scenario");
@@ -272,6 +270,13 @@ int cmd_plan(const Args& args) {
   const json metrics = metrics_json(run, header);
   write_file_atomically((out / "metrics.json").string(), metrics.dump(2));
 
+  std::size_t images = 0;
+  if (!parser.has("no-images")) {
+    const report::FigureLabel label{info.posture, header["subject"].get<std::string>(),
+                                    backend->name(), ""};
+    images = harness::write_scene_figures(out.string(), run, info.T_chair_camera, label).size();
+  }
+
   const json& s = metrics["summary"];
   std::cout << std::fixed << std::setprecision(3) << "plan: " << info.name << " ("
             << run.frames.size() << " frames, " << run.n_flagged << " flagged), backend "
@@ -284,7 +289,9 @@ int cmd_plan(const Args& args) {
             << s["path_normal_max_mm"].get<double>() << " mm  tangential max "
             << s["path_tangential_max_mm"].get<double>() << " mm  within tolerance "
             << s["path_within_tolerance"].get<double>() * 100.0 << " %\n"
-            << "  wrote " << (out / "metrics.json").string() << ", paths.json, paths.csv\n";
+            << "  wrote " << (out / "metrics.json").string() << ", paths.json, paths.csv";
+  if (images > 0) std::cout << " and " << images << " images under " << (out / "images").string();
+  std::cout << "\n";
   return 0;
 }
 

@@ -73,6 +73,7 @@ int cmd_run(const Args& args) {
   if (const auto shard = parser.get("shard")) options.shard = harness::parse_shard(*shard);
   options.progress = !parser.has("quiet");
   options.command_line = command_line("run", args);
+  options.out_dir = out_dir;
   harness::InterruptGuard interrupt;
   options.stop_requested = [] { return harness::InterruptGuard::requested(); };
 

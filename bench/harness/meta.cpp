@@ -77,12 +77,14 @@ nlohmann::json collect_meta(const MetaInput& in) {
       {"warmup", in.warmup},
       {"shard", in.shard},
       {"matrix", {{"cells", in.cells_total}, {"cells_in_shard", in.cells_in_shard}}},
+      {"calibration", in.calibration},
   };
 }
 
 bool is_time_field(const std::string& key) {
   return key == "date" || key == "runtime_s" || key == "cpu_s" || key == "stages_s" ||
-         key == "latency_median_s" || key == "latency_p95_s" || key == "frame_latency_s";
+         key == "latency_median_s" || key == "latency_p95_s" || key == "frame_latency_s" ||
+         key == "registration_median_s" || key == "frame_registration_s" || key == "calibration";
 }
 
 }  // namespace bathbench::harness

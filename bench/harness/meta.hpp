@@ -16,6 +16,9 @@ struct MetaInput {
   std::string shard = "1/1";
   int cells_total = 0;
   int cells_in_shard = 0;
+  /// The gate's fixed calibration workload timed in this process (bench/gate/calibration.hpp),
+  /// so `compare --speed-reference calibration` can divide runtimes by it; null: not run.
+  nlohmann::json calibration;
 };
 
 /// Git revision (`git rev-parse HEAD` at run time in the source tree, else the one CMake saw at

@@ -6,6 +6,8 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "bench/harness/scene_protocol.hpp"
+
 namespace bathbench::harness {
 namespace {
 
@@ -19,19 +21,6 @@ double process_cpu_s() {
   timespec t{};
   ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-// Nearest-rank percentile of a non-empty list.
-double percentile(std::vector<double> values, double share) {
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(share * double(values.size())));
-  return values[std::min(values.size(), std::max<std::size_t>(rank, 1)) - 1];
 }
 
 void check_frames(const SequenceSource& sequence, int needed) {
@@ -75,10 +64,24 @@ void put_failure(json& record, const std::string& status) {
 
 }  // namespace
 
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Nearest-rank percentile of a non-empty list.
+double percentile(std::vector<double> values, double share) {
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(share * double(values.size())));
+  return values[std::min(values.size(), std::max<std::size_t>(rank, 1)) - 1];
+}
+
 const std::vector<ProtocolEntry>& protocols() {
   static const std::vector<ProtocolEntry> table = {
-      {"pair", run_pair}, {"track", run_track},
-      // {"scene", run_scene},  // the pipeline's protocol (issue 5) goes here
+      {"pair", run_pair},
+      {"track", run_track},
+      {"scene", run_scene},
   };
   return table;
 }

@@ -23,6 +23,7 @@ struct ProtocolContext {
   nlohmann::json base;                   ///< the fields every record of this cell carries
   std::function<bool()> stop_requested;  ///< checked between runs
   std::function<void(const std::string& what)> tick;  ///< after each run, warm-up or timed
+  std::string out_dir;  ///< the run's output folder (figures go to out_dir/images), or ""
 };
 
 using ProtocolFn = std::vector<nlohmann::json> (*)(const ProtocolContext&);
@@ -32,7 +33,7 @@ struct ProtocolEntry {
   ProtocolFn run;
 };
 
-/// Every protocol, by name ("pair", "track").
+/// Every protocol, by name ("pair", "track", "scene").
 const std::vector<ProtocolEntry>& protocols();
 /// Throws std::invalid_argument naming the known protocols.
 const ProtocolEntry& find_protocol(const std::string& name);
@@ -56,6 +57,10 @@ struct TimedAlign {
 /// One align() call timed with a steady clock; an exception becomes ok = false.
 TimedAlign timed_align(Backend& backend, const Cloud& source, const Cloud& target,
                        const Eigen::Isometry3d& T_guess);
+
+double median(std::vector<double> values);  ///< of a non-empty list
+/// Nearest-rank percentile (share 0..1) of a non-empty list.
+double percentile(std::vector<double> values, double share);
 
 nlohmann::json transform_json(const Eigen::Isometry3d& T);  ///< 16 numbers, row-major
 /// Named stage times plus other_s, so that they add up to runtime_s.

@@ -9,6 +9,7 @@
 #endif
 
 #include "algorithms/registration/registry.hpp"
+#include "bench/gate/calibration.hpp"
 #include "bench/harness/meta.hpp"
 #include "bench/harness/progress.hpp"
 #include "bench/harness/protocols.hpp"
@@ -113,6 +114,8 @@ RunOutcome run_suite(const Suite& suite, const RunOptions& options, const Sequen
   meta_input.shard = options.shard.text();
   meta_input.cells_total = static_cast<int>(all.size());
   meta_input.cells_in_shard = static_cast<int>(cells.size());
+  // Timed before the cells, in the same process and on the same thread count as they are.
+  if (!cells.empty()) meta_input.calibration = gate::to_json(gate::run_calibration());
 
   RunOutcome outcome;
   json runs = json::array();
@@ -141,7 +144,8 @@ RunOutcome run_suite(const Suite& suite, const RunOptions& options, const Sequen
                             suite.warmup,
                             base_record(cell, spec, *sequence, variant, *backend, suite.threads),
                             options.stop_requested,
-                            [&](const std::string& what) { progress.tick(what); }};
+                            [&](const std::string& what) { progress.tick(what); },
+                            options.out_dir};
     for (auto& record : find_protocol(cell.protocol).run(context)) runs.push_back(record);
   }
   if (options.stop_requested()) outcome.interrupted = true;

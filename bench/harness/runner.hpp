@@ -19,6 +19,7 @@ struct RunOptions {
   Shard shard;
   bool progress = true;      ///< the progress line on stderr
   std::string command_line;  ///< recorded in meta
+  std::string out_dir;       ///< protocols that draw (scene) write out_dir/images; "" for none
   std::function<bool()> stop_requested = [] { return false; };
 };
 

@@ -6,7 +6,10 @@
 #include <map>
 #include <sstream>
 
+#include "algorithms/pipeline/pipeline_settings.hpp"
 #include "algorithms/pipeline/scene_pipeline.hpp"
+#include "bench/harness/metrics.hpp"
+#include "bench/harness/scene_figures.hpp"
 
 namespace bathbench::harness {
 namespace {
@@ -38,43 +41,58 @@ double get(const json& r, const char* key) {
 }  // namespace
 
 std::vector<json> run_scene(const ProtocolContext& c) {
+  // The pipeline's scores do not depend on the repeat and frames 1..n time themselves (each
+  // one a warm registration), so the scene protocol runs once: no warm-up, one record. The
+  // progress bar still counts the cell's warm-up and repeats.
   ScenePipelineSettings settings;  // the paper's pipeline with bathbench's defaults, bow path
-  std::vector<json> records;
-  for (int r = 0; r < c.repeats; ++r) {
-    if (c.stop_requested()) return records;
-    const auto start = std::chrono::steady_clock::now();
-    const SceneRun run = run_scene_pipeline(c.sequence, c.backend, settings);
-    const double runtime_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    json record = c.base;
-    record["repeat"] = r;
-    record["source_frame"] = 0;
-    record["target_frame"] = run.frames.empty() ? 0 : run.frames.back().index;
-    record["path"] = path_pattern_name(settings.path.pattern);
-    record["region"] = region_name(settings.path.region);
-    record["status"] = run.status;
-    record["converged"] = run.ok && run.n_flagged == 0;
-    record["runtime_s"] = runtime_s;
-    record["frames"] = run.frames.size();
-    record["frames_flagged"] = run.n_flagged;
-    record["path_points"] = run.preset.points.size();
-    record["seg_precision"] = run.segmentation.precision;
-    record["seg_recall"] = run.segmentation.recall;
-    record["seg_iou"] = run.segmentation.iou;
-    put_path_error(record, run.path_error);
-    json latency = json::array(), within = json::array(), normal_max = json::array();
-    for (const SceneFrame& f : run.frames) {
-      latency.push_back(f.total_s);
-      within.push_back(f.path_error.within_share);
-      normal_max.push_back(f.path_error.normal_max_m * 1e3);
-    }
-    record["frame_latency_s"] = latency;
-    record["frame_path_within_tolerance"] = within;
-    record["frame_path_normal_max_mm"] = normal_max;
-    records.push_back(record);
-    c.tick("scene " + std::to_string(r + 1) + "/" + std::to_string(c.repeats));
+  SettingsTable table = pipeline_settings_table(settings);
+  for (const auto& [key, value] : c.suite.pipeline) table.set(key, value);
+  if (c.stop_requested()) return {};
+  const auto start = std::chrono::steady_clock::now();
+  const SceneRun run = run_scene_pipeline(c.sequence, c.backend, settings);
+  const double runtime_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  json record = c.base;
+  record["repeat"] = 0;
+  record["source_frame"] = run.frames.empty() ? 0 : run.frames.front().index;
+  record["target_frame"] = run.frames.empty() ? 0 : run.frames.back().index;
+  record["pipeline"] = c.suite.pipeline;
+  record["path"] = path_pattern_name(settings.path.pattern);
+  record["region"] = region_name(settings.path.region);
+  record["status"] = run.status;
+  record["converged"] = run.ok && run.n_flagged == 0;
+  record["runtime_s"] = runtime_s;
+  record["frames"] = run.frames.size();
+  record["frames_flagged"] = run.n_flagged;
+  record["path_points"] = run.preset.points.size();
+  record["seg_precision"] = run.segmentation.precision;
+  record["seg_recall"] = run.segmentation.recall;
+  record["seg_iou"] = run.segmentation.iou;
+  put_path_error(record, run.path_error);
+  json latency = json::array(), registration = json::array(), within = json::array(),
+       normal_max = json::array(), flagged = json::array();
+  std::vector<double> registration_s;
+  for (const SceneFrame& f : run.frames) {
+    latency.push_back(f.total_s);
+    registration.push_back(f.registration_s);
+    if (f.index != run.frames.front().index) registration_s.push_back(f.registration_s);
+    within.push_back(f.path_error.within_share);
+    normal_max.push_back(f.path_error.normal_max_m * 1e3);
+    flagged.push_back(f.flagged);
   }
-  return records;
+  record["registration_median_s"] = registration_s.empty() ? json() : json(median(registration_s));
+  record["frame_latency_s"] = latency;
+  record["frame_registration_s"] = registration;
+  record["frame_path_within_tolerance"] = within;
+  record["frame_path_normal_max_mm"] = normal_max;
+  record["frame_flagged"] = flagged;
+  if (!c.out_dir.empty() && run.preset.ok) {
+    const report::FigureLabel label{c.base.value("posture", ""), c.base.value("subject", ""),
+                                    c.base.value("variant", ""), ""};
+    write_scene_figures(c.out_dir, run, c.sequence.info().T_chair_camera, label);
+  }
+  for (int k = 0; k < c.warmup + c.repeats; ++k) c.tick(k == 0 ? "scene" : "scene (runs once)");
+  return {record};
 }
 
 Table path_table(const json& results) {

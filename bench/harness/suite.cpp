@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "algorithms/pipeline/pipeline_settings.hpp"
 #include "datasets/io/atomic_file.hpp"
 
 namespace bathbench::harness {
@@ -87,7 +88,7 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
   const Reader r(file);
   r.only_keys(j, "",
               {"format", "name", "description", "repeats", "warmup", "threads", "protocols",
-               "sequences", "sequence_set", "variants", "track"});
+               "sequences", "sequence_set", "variants", "track", "pipeline"});
   Suite suite;
   suite.file = file;
   suite.content = j;
@@ -106,6 +107,18 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
     if (t.contains("max_frames")) {
       suite.track.max_frames = r.positive_int(t["max_frames"], "track.max_frames", 0);
       if (suite.track.max_frames == 1) r.fail("track.max_frames", "must be 0 (all) or >= 2");
+    }
+  }
+  if (j.contains("pipeline")) {
+    suite.pipeline = r.overrides(j["pipeline"], "pipeline");
+    ScenePipelineSettings settings;
+    SettingsTable table = pipeline_settings_table(settings);
+    for (const auto& [key, value] : suite.pipeline) {
+      try {
+        table.set(key, value);
+      } catch (const std::invalid_argument& e) {
+        r.fail("pipeline." + key, e.what());
+      }
     }
   }
 

@@ -44,6 +44,9 @@ struct Suite {
   int warmup = 1;                      ///< untimed runs per cell before them
   int threads = 1;                     ///< threads every backend gets
   TrackOptions track;
+  /// The scene protocol's pipeline settings by name (algorithms/pipeline/pipeline_settings.hpp),
+  /// e.g. {"frame_step": 3, "path.pattern": "bow"}; checked when the suite is read.
+  Overrides pipeline;
   nlohmann::json content;  ///< the file as read (recorded in results.json meta)
 };
 

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <vector>
 
+#include "bench/harness/protocols.hpp"  // median
+#include "bench/harness/scene_protocol.hpp"
 #include "datasets/io/atomic_file.hpp"
 
 namespace bathbench::harness {
@@ -66,12 +68,6 @@ std::string posture_title(const std::string& posture) {
                                                            {"sit_up", "sitting up"}};
   const auto it = names.find(posture);
   return it == names.end() ? (posture.empty() ? "(unknown)" : posture) : it->second;
-}
-
-double median(Values v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 double mean(const Values& v) {
@@ -429,6 +425,11 @@ void write_tables(const std::string& out_dir, const json& results) {
     const Table tt = track_table(results);
     write_file_atomically((dir / "table_track.md").string(), tt.markdown);
     write_file_atomically((dir / "table_track.csv").string(), tt.csv);
+  }
+  if (has_protocol(results, "scene")) {
+    const Table t3 = path_table(results);
+    write_file_atomically((dir / "table3_path.md").string(), t3.markdown);
+    write_file_atomically((dir / "table3_path.csv").string(), t3.csv);
   }
 }
 

@@ -1,0 +1,63 @@
+#include "bench/harness/scene_figures.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace bathbench::harness {
+namespace {
+
+report::Points to_chair(const std::vector<PathPoint>& path, const Eigen::Isometry3d& T) {
+  report::Points out;
+  out.reserve(path.size());
+  for (const PathPoint& p : path) out.push_back((T * p.position).cast<float>());
+  return out;
+}
+
+Eigen::Vector3f on_skin(const report::Points& back, double x, double y) {
+  // The back point nearest to (x, y) lends its depth, so key points sit on the skin.
+  float best = std::numeric_limits<float>::max(), z = 0.0f;
+  for (const auto& p : back) {
+    const float d = std::hypot(p.x() - static_cast<float>(x), p.y() - static_cast<float>(y));
+    if (d < best) best = d, z = p.z();
+  }
+  return {static_cast<float>(x), static_cast<float>(y), z};
+}
+
+}  // namespace
+
+std::vector<report::FigureInfo> write_scene_figures(const std::string& out_dir, const SceneRun& run,
+                                                    const Eigen::Isometry3d& T_chair_camera,
+                                                    const report::FigureLabel& label) {
+  std::vector<report::FigureInfo> written;
+  const SceneSnapshot& s = run.snapshot;
+  if (!run.preset.ok || s.back0.empty() || run.frames.empty()) return written;
+  report::FigureStyle chair;
+  chair.frame = render::DataFrame::chair;
+
+  // Figure 9: what the pipeline recognised as the back (not the generator's labels).
+  written.push_back(report::write_back_figure(report::figure_path(out_dir, "scene_back", label),
+                                              s.body0, s.back0, render::View::back, label, chair));
+
+  // Figure 5: regions of frame 0 with the landmarks of Section 3.1.
+  const BackLandmarks& m = run.frames.front().landmarks;
+  report::RegionFigureInput regions = report::regions_from_quadrants(
+      s.back0, s.quadrant0, m.x_centre, m.y_waist, m.y_hip, m.y_shoulder);
+  for (const Eigen::Vector2d& k : {m.hip_left, m.hip_right, m.shoulder_left, m.shoulder_right}) {
+    regions.key_points.push_back(on_skin(s.back0, k.x(), k.y()));
+  }
+  written.push_back(report::write_regions_figure(report::figure_path(out_dir, "regions", label),
+                                                 regions, render::View::back, label, chair));
+
+  // Figure 13: the preset path (frame 0) and where the dynamic path put it on the last frame.
+  report::FigureLabel last = label;
+  last.note = "frame " + std::to_string(run.frames.front().index) + " → " +
+              std::to_string(run.frames.back().index);
+  written.push_back(
+      report::write_path_figure(report::figure_path(out_dir, "path", label), s.back_last,
+                                to_chair(run.frames.front().path_camera, T_chair_camera),
+                                to_chair(run.frames.back().path_camera, T_chair_camera),
+                                render::View::back_and_side, last, chair));
+  return written;
+}
+
+}  // namespace bathbench::harness
