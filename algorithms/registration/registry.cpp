@@ -18,8 +18,10 @@ std::unique_ptr<Backend> make_o3d_fgr_icp_backend();
 std::unique_ptr<Backend> make_o3d_p2plane_backend();
 std::unique_ptr<Backend> make_regional_backend();
 
-const std::vector<BackendEntry>& register_all() {
-  static const std::vector<BackendEntry> entries = {
+namespace {
+
+std::vector<BackendEntry>& entries() {
+  static std::vector<BackendEntry> all = {
       {"paper", make_paper_backend},
       {"3dcs_icp", make_3dcs_icp_backend},
       {"standard_cf", make_standard_cf_backend},
@@ -33,7 +35,22 @@ const std::vector<BackendEntry>& register_all() {
       {"o3d_p2plane", make_o3d_p2plane_backend},
       {"regional", make_regional_backend},
   };
-  return entries;
+  return all;
+}
+
+}  // namespace
+
+const std::vector<BackendEntry>& register_all() {
+  return entries();
+}
+
+void register_backend(BackendEntry entry) {
+  for (const auto& e : entries()) {
+    if (e.name == entry.name) {
+      throw std::invalid_argument("register_backend: '" + entry.name + "' is taken");
+    }
+  }
+  entries().push_back(std::move(entry));
 }
 
 std::unique_ptr<Backend> make_backend(const std::string& name) {

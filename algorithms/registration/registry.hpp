@@ -16,8 +16,12 @@ struct BackendEntry {
   BackendFactory make;
 };
 
-/// Every registered backend, in the order `list` shows them.
+/// Every registered backend, in the order `list` shows them: the built-in ones, then any added
+/// with register_backend().
 const std::vector<BackendEntry>& register_all();
+/// Adds a backend after the built-in ones (tests, and a user's own variant in their own
+/// executable); call it before anything runs. Throws std::invalid_argument on a taken name.
+void register_backend(BackendEntry entry);
 /// A fresh backend with default settings; throws std::invalid_argument for an unknown name.
 std::unique_ptr<Backend> make_backend(const std::string& name);
 std::vector<std::string> backend_names();

@@ -48,6 +48,10 @@ int cmd_compare(const Args& args) {
                     std::to_string(defaults.rmse_rel).substr(0, 4));
   parser.option("speed-rel", "speed tolerance, share of the baseline speed ratio, default " +
                                  std::to_string(defaults.speed_rel).substr(0, 4));
+  parser.option("share-abs",
+                "tolerance on the path's within-tolerance share (scene protocol), a drop of "
+                "more than this regresses, default " +
+                    std::to_string(defaults.share_abs).substr(0, 4));
   parser.option("speed-reference", "variant whose runtime divides the others' (default " +
                                        defaults.speed_reference +
                                        "); calibration: meta.calibration.median_s; none: "
@@ -59,6 +63,7 @@ int cmd_compare(const Args& args) {
   tol.rmse_abs_mm = non_negative(parser, "rmse-abs-mm", defaults.rmse_abs_mm);
   tol.rmse_rel = non_negative(parser, "rmse-rel", defaults.rmse_rel);
   tol.speed_rel = non_negative(parser, "speed-rel", defaults.speed_rel);
+  tol.share_abs = non_negative(parser, "share-abs", defaults.share_abs);
   tol.speed_reference = parser.get_or("speed-reference", defaults.speed_reference);
   const std::string format = parser.get_or("format", "md");
   if (format != "md" && format != "json") {

@@ -101,6 +101,26 @@ MetricRow accuracy_row(const std::string& metric, const Value& b, const Value& c
   return row;
 }
 
+// A share (0-1) where more is better: a regression when it drops by more than share_abs.
+MetricRow share_row(const std::string& metric, const Value& b, const Value& c,
+                    const Tolerances& tol) {
+  MetricRow row{metric, b, c, value_text(b, 3), value_text(c, 3), "", Verdict::kPass, ""};
+  if (!b || !c) {
+    row.verdict = b ? Verdict::kRegressed : Verdict::kInfo;
+    row.change = b ? "lost" : "new";
+    return row;
+  }
+  const double d = *c - *b;
+  row.change = signed_fixed(100.0 * d, 1) + " pp";
+  if (d < -tol.share_abs) {
+    row.verdict = Verdict::kRegressed;
+    row.note = "dropped by more than " + fixed(100.0 * tol.share_abs, 1) + " percentage points";
+  } else if (d > tol.share_abs) {
+    row.verdict = Verdict::kImproved;
+  }
+  return row;
+}
+
 MetricRow info_row(const std::string& metric, const Value& b, const Value& c, int decimals,
                    const std::string& unit) {
   MetricRow row{metric,         b, c, value_text(b, decimals), value_text(c, decimals), "",
@@ -332,7 +352,8 @@ int Comparison::regressions() const {
 
 Comparison compare_results(const json& baseline, const json& current, const Tolerances& tol,
                            const std::string& bf, const std::string& cf) {
-  if (!(tol.rmse_abs_mm >= 0) || !(tol.rmse_rel >= 0) || !(tol.speed_rel >= 0)) {
+  if (!(tol.rmse_abs_mm >= 0) || !(tol.rmse_rel >= 0) || !(tol.speed_rel >= 0) ||
+      !(tol.share_abs >= 0)) {
     throw std::invalid_argument("compare: tolerances must be >= 0");
   }
   check_same_suite(baseline, current, bf, cf);
@@ -384,6 +405,18 @@ Comparison compare_results(const json& baseline, const json& current, const Tole
             "speed_ratio", ratio(bt, reference_runtime(b_map, b.key, tol.speed_reference)),
             ratio(ct, reference_runtime(c_map, b.key, tol.speed_reference)), 3, tol));
       }
+    }
+    if (b.key.protocol == "scene") {  // the pipeline's path error (DESIGN.md, scene protocol)
+      for (const char* key : {"path_rmse_mm", "path_normal_max_mm", "path_tangential_max_mm"}) {
+        cell.rows.push_back(accuracy_row(key, median_field(b, key), median_field(c, key), tol));
+      }
+      cell.rows.push_back(share_row("path_within_tolerance",
+                                    median_field(b, "path_within_tolerance"),
+                                    median_field(c, "path_within_tolerance"), tol));
+      cell.rows.push_back(
+          info_row("seg_iou", median_field(b, "seg_iou"), median_field(c, "seg_iou"), 3, ""));
+      out.cells.push_back(std::move(cell));
+      continue;
     }
     for (const char* key : {"rmse_mm", "rmse_x_mm", "rmse_y_mm", "rmse_z_mm"}) {
       cell.rows.push_back(accuracy_row(key, median_field(b, key), median_field(c, key), tol));

@@ -15,6 +15,9 @@ struct Tolerances {
   /// grew by more than rmse_abs_mm AND by more than rmse_rel of its baseline.
   double rmse_abs_mm = 0.25;  ///< [mm]
   double rmse_rel = 0.10;     ///< share of the baseline value
+  /// A share where more is better (the scene protocol's path_within_tolerance) regressed when
+  /// it dropped by more than this (0.01: one percentage point).
+  double share_abs = 0.01;
   /// The speed ratio (median runtime / the reference's median runtime on the same sequence and
   /// protocol, in the same file) regressed when it grew by more than this share.
   double speed_rel = 3.0;  // measured spread 2.24 (bench/gate/README.md) plus margin

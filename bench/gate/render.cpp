@@ -56,7 +56,10 @@ std::string render_markdown(const Comparison& c) {
       << " and " << percent(t.rmse_rel) << "; speed regressed when the ratio to `"
       << t.speed_reference << "` grows by more than " << percent(t.speed_rel)
       << (t.speed_reference == "none" ? " (absolute seconds)" : "")
-      << "; any drop in success rate or a repeat that was ok and now fails is a regression\n";
+      << "; the path's within-tolerance share (scene) regressed when it drops by more than "
+      << percent(t.share_abs)
+      << " (absolute); any drop in success rate or a repeat that was ok and now fails is a "
+         "regression\n";
   if (regressions > 0) {
     out << "\n### Regressions\n\n";
     for (const auto& cell : c.cells) {
@@ -120,6 +123,7 @@ json render_json(const Comparison& c) {
            {{"rmse_abs_mm", t.rmse_abs_mm},
             {"rmse_rel", t.rmse_rel},
             {"speed_rel", t.speed_rel},
+            {"share_abs", t.share_abs},
             {"speed_reference", t.speed_reference}}},
           {"regressed", c.regressions() > 0},
           {"regressions", c.regressions()},

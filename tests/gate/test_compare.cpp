@@ -67,6 +67,43 @@ TEST(GateCompare, IdenticalFilesPass) {
   EXPECT_EQ(render_json(c)["regressed"], false);
 }
 
+// The scene protocol's cells: the path error and the within-tolerance share are gated.
+json with_scene_cells(json results) {
+  json scene = json::array();
+  for (const json& run : results["runs"]) {
+    if (run["protocol"] != "pair") continue;
+    json r = run;
+    r["protocol"] = "scene";
+    r["path_rmse_mm"] = 4.0;
+    r["path_normal_max_mm"] = 6.0;
+    r["path_tangential_max_mm"] = 20.0;
+    r["path_within_tolerance"] = 0.98;
+    r["seg_iou"] = 0.8;
+    scene.push_back(r);
+  }
+  for (const json& r : scene) results["runs"].push_back(r);
+  return results;
+}
+
+TEST(GateCompare, SceneWithinShareDropAndPathErrorAreRegressions) {
+  const json baseline = with_scene_cells(make_results());
+  EXPECT_EQ(compare(baseline, baseline).regressions(), 0);
+  json current = baseline;
+  edit_cell(current, "paper", "tilt", "scene", [](json& r) { r["path_within_tolerance"] = 0.96; });
+  Comparison c = compare(baseline, current);
+  EXPECT_EQ(row_of(c, "paper", "tilt", "scene", "path_within_tolerance").verdict,
+            Verdict::kRegressed);
+  EXPECT_EQ(c.regressions(), 1);
+  current = baseline;  // a drop within one percentage point passes
+  edit_cell(current, "paper", "tilt", "scene", [](json& r) { r["path_within_tolerance"] = 0.975; });
+  EXPECT_EQ(compare(baseline, current).regressions(), 0);
+  current = baseline;
+  edit_cell(current, "icp", "twist", "scene", [](json& r) { r["path_rmse_mm"] = 6.0; });
+  c = compare(baseline, current);
+  EXPECT_EQ(row_of(c, "icp", "twist", "scene", "path_rmse_mm").verdict, Verdict::kRegressed);
+  EXPECT_EQ(c.regressions(), 1);
+}
+
 TEST(GateCompare, RmseFiftyPercentWorseFails) {
   const json baseline = make_results();
   json current = baseline;
