@@ -4,7 +4,25 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "algorithms/registration/regional.hpp"
+
 namespace bathbench {
+namespace {
+
+// Each point moved by the local motion; its normal by the motion of a point 5 mm along it.
+std::vector<PathPoint> move_path(const std::vector<PathPoint>& path, const LocalMotion& motion) {
+  constexpr double kNormalStep = 0.005;  // [m]
+  std::vector<PathPoint> out = path;
+  for (PathPoint& p : out) {
+    const Eigen::Vector3d moved = motion.move(p.position);
+    const Eigen::Vector3d tip = motion.move(p.position + kNormalStep * p.normal);
+    p.position = moved;
+    p.normal = (tip - moved).normalized();
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<PathPoint> transform_path(const std::vector<PathPoint>& path,
                                       const Eigen::Isometry3d& T) {
@@ -56,7 +74,12 @@ FrameUpdate DynamicPath::update(const Cloud& back) {
     // Eqs. (21)-(23): chain and move the preset path.
     T_total_ = u.T_step * T_total_;  // (chain = false: = the registration's T_{m,0})
     last_step_ = u.T_step;
-    path_ = transform_path(preset_, T_total_);
+    const LocalMotion* local = settings_.local_motion ? local_motion_of(backend_) : nullptr;
+    if (local == nullptr) {
+      path_ = transform_path(preset_, T_total_);
+    } else {  // the local motion maps the registration's source frame onto the new one
+      path_ = move_path(settings_.chain ? path_ : preset_, *local);
+    }
     reference_ = back;
     u.moved = true;
     u.status = "ok";

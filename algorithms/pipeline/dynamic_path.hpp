@@ -21,6 +21,9 @@ struct DynamicPathSettings {
   /// true: the paper's chain, each frame onto the last accepted one (Eqs. 20-23); false: each
   /// frame onto frame 0 (no accumulated drift; the guess is the last accepted T_total).
   bool chain = true;
+  /// A backend with a local motion (algorithms/registration/regional.hpp) moves every path
+  /// point by it instead of by the one rigid step (the back is not rigid); false: rigid always.
+  bool local_motion = true;
 };
 
 struct FrameUpdate {

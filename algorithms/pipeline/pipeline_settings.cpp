@@ -50,6 +50,8 @@ SettingsTable pipeline_settings_table(ScenePipelineSettings& s) {
         "largest accepted rotation per step");
   t.add("dynamic.warm_start", &d.warm_start, "guess = the last accepted step");
   t.add("dynamic.chain", &d.chain, "register onto the last frame (paper) or onto frame 0 (false)");
+  t.add("dynamic.local_motion", &d.local_motion,
+        "backends with a local motion (regional) move path points by it, not rigidly");
   t.add("error.normal_tolerance_m", &s.error.normal_tolerance_m, "m", "bristle length");
   t.add("error.tangential_tolerance_m", &s.error.tangential_tolerance_m, "m", "brush radius");
   t.add("frame_step", &s.frame_step, "", "use every n-th frame (the last always)");

@@ -4,6 +4,7 @@
 #include <deque>
 
 #include "algorithms/pipeline/dynamic_path.hpp"
+#include "algorithms/registration/regional.hpp"
 
 namespace bathbench {
 namespace {
@@ -22,6 +23,30 @@ class ScriptedBackend final : public Backend {
     RegistrationResult r = script.front();
     script.pop_front();
     return r;
+  }
+
+ private:
+  SettingsTable table_;
+};
+
+// A scripted backend with a local motion: points with x > 0.04 m move 10 mm further along z
+// than the rigid step says (a back region bending), the rest move rigidly.
+class BendingBackend final : public Backend, public LocalMotion {
+ public:
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  std::string name() const override { return "bending"; }
+  std::string label() const override { return "bending"; }
+  std::string description() const override { return "test double"; }
+  SettingsTable& settings() override { return table_; }
+  RegistrationResult align(const Cloud&, const Cloud&, const Eigen::Isometry3d&) override {
+    RegistrationResult r;
+    r.T_target_source = T;
+    r.converged = true;
+    r.status = "ok";
+    return r;
+  }
+  Eigen::Vector3d move(const Eigen::Vector3d& p) const override {
+    return T * p + (p.x() > 0.04 ? Eigen::Vector3d(0, 0, 0.01) : Eigen::Vector3d::Zero());
   }
 
  private:
@@ -122,6 +147,36 @@ TEST(DynamicPath, RegisteringOntoFrameZeroUsesTheTransformAsItIs) {
   EXPECT_TRUE(u.T_step.isApprox(B * A.inverse(), 1e-12));  // relative to the last frame
   EXPECT_TRUE(backend.guesses[1].isApprox(A * A, 1e-12));  // constant velocity from frame 0
   EXPECT_NEAR((dyn.path()[2].position - B * preset()[2].position).norm(), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace bathbench
+
+namespace bathbench {
+namespace {
+
+TEST(DynamicPath, ALocalMotionMovesEachPointByItsOwnMotion) {
+  BendingBackend backend;
+  backend.T.translation() = Eigen::Vector3d(0.0, 0.003, 0.0);
+  DynamicPath path(backend, DynamicPathSettings{}, preset(), back_cloud());
+  ASSERT_TRUE(path.update(back_cloud()).moved);
+  ASSERT_TRUE(path.update(back_cloud()).moved);  // chained: the bend twice, the shift twice
+  const auto& p = path.path();
+  EXPECT_NEAR((p[0].position - (preset()[0].position + Eigen::Vector3d(0, 0.006, 0))).norm(), 0,
+              1e-12);
+  for (int k : {1, 2}) {
+    const Eigen::Vector3d expected = preset()[k].position + Eigen::Vector3d(0, 0.006, 0.02);
+    EXPECT_NEAR((p[k].position - expected).norm(), 0, 1e-12) << k;
+    EXPECT_NEAR((p[k].normal - Eigen::Vector3d(0, 0, -1)).norm(), 0, 1e-9) << k;
+  }
+
+  DynamicPathSettings rigid;  // switched off: the rigid step alone
+  rigid.local_motion = false;
+  DynamicPath plain(backend, rigid, preset(), back_cloud());
+  ASSERT_TRUE(plain.update(back_cloud()).moved);
+  EXPECT_NEAR(
+      (plain.path()[2].position - (preset()[2].position + Eigen::Vector3d(0, 0.003, 0))).norm(), 0,
+      1e-12);
 }
 
 }  // namespace
