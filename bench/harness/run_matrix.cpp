@@ -1,5 +1,6 @@
 #include "bench/harness/run_matrix.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -7,10 +8,17 @@ namespace bathbench::harness {
 
 std::vector<Cell> build_matrix(const Suite& suite) {
   std::vector<Cell> cells;
+  int index = 0;
   for (int s = 0; s < static_cast<int>(suite.sequences.size()); ++s) {
     for (const auto& protocol : suite.protocols) {
-      for (int v = 0; v < static_cast<int>(suite.variants.size()); ++v) {
-        cells.push_back({static_cast<int>(cells.size()), s, v, protocol});
+      const auto only = suite.protocol_variants.find(protocol);
+      for (int v = 0; v < static_cast<int>(suite.variants.size()); ++v, ++index) {
+        if (only != suite.protocol_variants.end() &&
+            std::find(only->second.begin(), only->second.end(), suite.variants[v].variant) ==
+                only->second.end()) {
+          continue;
+        }
+        cells.push_back({index, s, v, protocol});
       }
     }
   }

@@ -17,6 +17,9 @@ struct Cell {
 };
 
 /// Sequence-major, then protocol, then variant (so one sequence is generated once per process).
+/// A cell's index is its place in the full sequence x protocol x variant grid even where
+/// protocol_variants leaves cells out, so `--shard K/N` with N = the number of variants runs
+/// one variant per process (K-th variant), whatever the suite leaves out.
 std::vector<Cell> build_matrix(const Suite& suite);
 
 struct Shard {

@@ -84,6 +84,16 @@ void check_suite(const Suite& suite) {
     }
   }
   for (const auto& variant : suite.variants) configured_backend(suite, variant);
+  for (const auto& [protocol, names] : suite.protocol_variants) {
+    for (const auto& name : names) {
+      const bool known = std::any_of(suite.variants.begin(), suite.variants.end(),
+                                     [&](const VariantSpec& v) { return v.variant == name; });
+      if (!known) {
+        throw std::invalid_argument(suite.file + ": protocol_variants." + protocol + ": '" + name +
+                                    "' is not a variant of the suite");
+      }
+    }
+  }
 }
 
 void sort_runs(json& runs) {

@@ -88,7 +88,7 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
   const Reader r(file);
   r.only_keys(j, "",
               {"format", "name", "description", "repeats", "warmup", "threads", "protocols",
-               "sequences", "sequence_set", "variants", "track", "pipeline"});
+               "sequences", "sequence_set", "variants", "track", "pipeline", "protocol_variants"});
   Suite suite;
   suite.file = file;
   suite.content = j;
@@ -127,6 +127,23 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
   }
   for (std::size_t i = 0; i < j["protocols"].size(); ++i) {
     suite.protocols.push_back(r.text(j["protocols"][i], "protocols[" + std::to_string(i) + "]"));
+  }
+
+  if (j.contains("protocol_variants")) {
+    const json& pv = j["protocol_variants"];
+    if (!pv.is_object()) r.fail("protocol_variants", "must be an object of protocol: [variants]");
+    for (const auto& [protocol, names] : pv.items()) {
+      const std::string key = "protocol_variants." + protocol;
+      if (std::find(suite.protocols.begin(), suite.protocols.end(), protocol) ==
+          suite.protocols.end()) {
+        r.fail(key, "is not one of the suite's protocols");
+      }
+      if (!names.is_array() || names.empty()) r.fail(key, "must be a non-empty array of variants");
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        suite.protocol_variants[protocol].push_back(
+            r.text(names[i], key + "[" + std::to_string(i) + "]"));
+      }
+    }
   }
 
   const fs::path suite_dir = fs::path(file).parent_path();

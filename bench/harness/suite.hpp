@@ -47,6 +47,9 @@ struct Suite {
   /// The scene protocol's pipeline settings by name (algorithms/pipeline/pipeline_settings.hpp),
   /// e.g. {"frame_step": 3, "path.pattern": "bow"}; checked when the suite is read.
   Overrides pipeline;
+  /// Protocols run by some variants only, e.g. {"scene": ["paper"]}; a protocol not named here
+  /// runs every variant. Checked against the variants by check_suite().
+  std::map<std::string, std::vector<std::string>> protocol_variants;
   nlohmann::json content;  ///< the file as read (recorded in results.json meta)
 };
 

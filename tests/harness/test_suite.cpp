@@ -195,6 +195,34 @@ TEST(Shard, SlicesPartitionTheMatrix) {
   EXPECT_EQ(half[3].index, 7);
 }
 
+TEST(Shard, ProtocolVariantsLeaveCellsOutButKeepTheGrid) {
+  json j = minimal();
+  j["protocols"] = {"pair", "scene"};
+  j["protocol_variants"] = {{"scene", {"icp_loose"}}};
+  const Suite s = parse_suite(j, "x.json", "out");
+  const std::vector<Cell> all = build_matrix(s);
+  ASSERT_EQ(all.size(), 6u);  // 2 sequences x (pair: 2 variants + scene: icp_loose)
+  // Indices stay on the full 2 x 2 x 2 grid, so shard k/2 holds exactly variant k - 1.
+  for (int k = 1; k <= 2; ++k) {
+    for (const Cell& cell : shard_slice(all, {k, 2})) EXPECT_EQ(cell.variant, k - 1);
+  }
+  EXPECT_EQ(shard_slice(all, {1, 2}).size(), 2u);  // icp: pair only
+  EXPECT_EQ(shard_slice(all, {2, 2}).size(), 4u);  // icp_loose: pair and scene
+  check_suite(s);
+
+  j["protocol_variants"] = {{"track", {"icp"}}};
+  EXPECT_NE(error_of(j).find("protocol_variants.track: is not one of the suite's protocols"),
+            std::string::npos)
+      << error_of(j);
+  j["protocol_variants"] = {{"scene", {"nope"}}};
+  try {
+    check_suite(parse_suite(j, "x.json", "out"));
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'nope' is not a variant"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Shard, ParsesKOverN) {
   EXPECT_EQ(parse_shard("3/4").k, 3);
   EXPECT_EQ(parse_shard("3/4").n, 4);
