@@ -58,6 +58,7 @@ int cmd_run(const Args& args) {
   parser.option("shard", "run slice K of N of the run matrix (K/N, 1-based)");
   parser.option("threads", "threads per backend (default: the suite's, else 1)");
   parser.flag("quiet", "no progress line on stderr");
+  parser.flag("dry-run", "print the run matrix (variants, cells of this shard) and stop");
   if (!parser.parse(args)) return 0;
 
   const std::string out_dir = *parser.get("out");
@@ -74,6 +75,23 @@ int cmd_run(const Args& args) {
   options.progress = !parser.has("quiet");
   options.command_line = command_line("run", args);
   options.out_dir = out_dir;
+  if (parser.has("dry-run")) {
+    harness::check_suite(suite);
+    const auto all = harness::build_matrix(suite);
+    const auto cells = harness::shard_slice(all, options.shard);
+    std::cout << "suite " << suite.name << ": " << suite.sequences.size() << " sequences, "
+              << suite.protocols.size() << " protocols, " << suite.variants.size()
+              << " variants: " << all.size() << " cells, " << cells.size() << " in shard "
+              << options.shard.text() << "; " << suite.warmup << " warm-up + " << suite.repeats
+              << " timed runs per cell, " << suite.threads << " thread(s)\nvariants";
+    for (const auto& v : suite.variants) std::cout << " " << v.variant;
+    std::cout << "\n";
+    for (const auto& c : cells) {
+      std::cout << "cell " << c.index << ": " << suite.variants[c.variant].variant << " | "
+                << suite.sequences[c.sequence].label() << " | " << c.protocol << "\n";
+    }
+    return 0;
+  }
   harness::InterruptGuard interrupt;
   options.stop_requested = [] { return harness::InterruptGuard::requested(); };
 

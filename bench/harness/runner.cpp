@@ -65,6 +65,9 @@ json base_record(const Cell& cell, const SequenceSpec& spec, const SequenceSourc
   }
   json settings = json::object();
   for (const auto& setting : backend.settings().all()) settings[setting.name] = setting.get();
+  // The threads the backend ran on: its own setting where it has one (a variant may set it).
+  if (has_setting(backend, "threads"))
+    threads = std::stoi(backend.settings().find("threads").get());
   return {
       {"cell", cell.index},          {"backend", variant.backend}, {"variant", variant.variant},
       {"label", backend.label()},    {"settings", settings},       {"scenario", info.name},
