@@ -1,5 +1,8 @@
 // `bathbench merge A.json B.json ... --out DIR`: joins the results of a suite's shards and
-// writes results.json, the tables and the report as `run` does.
+// writes results.json, the tables and the report as `run` does. The images a shard drew while
+// it ran (the scene protocol's) are copied from beside its results.json; the pair figures are
+// drawn again from the merged runs.
+#include <filesystem>
 #include <iostream>
 
 #include "bench/cli/arg_parser.hpp"
@@ -7,6 +10,26 @@
 #include "bench/harness/outputs.hpp"
 
 namespace bathbench::cli {
+namespace {
+
+// Copies PART_DIR/images/* into OUT/images/ (a file of the same name is replaced).
+int copy_part_images(const std::string& part_file, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  const fs::path images = fs::path(part_file).parent_path() / "images";
+  if (!fs::is_directory(images)) return 0;
+  const fs::path to = fs::path(out_dir) / "images";
+  if (fs::equivalent(fs::absolute(images).parent_path(), fs::absolute(out_dir))) return 0;
+  fs::create_directories(to);
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(images)) {
+    if (!e.is_regular_file()) continue;
+    fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace
 
 int cmd_merge(const Args& args) {
   Args files, options;
@@ -27,6 +50,8 @@ int cmd_merge(const Args& args) {
   std::vector<nlohmann::json> parts;
   for (const auto& file : files) parts.push_back(harness::read_results(file));
   const nlohmann::json merged = harness::merge_results(parts, files);
+  std::filesystem::create_directories(*parser.get("out"));
+  for (const auto& file : files) copy_part_images(file, *parser.get("out"));
   harness::write_run_outputs(*parser.get("out"), merged);
   std::cerr << "merged " << merged.at("runs").size() << " runs from " << files.size()
             << " file(s) into " << *parser.get("out") << "/results.json"
