@@ -3,7 +3,7 @@
 #   OUT=out/paper  REPEATS=(the suite's)  EXTRA: further arguments for `bathbench run`
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+TARGETS=${TARGETS:-bathbench} scripts/setup.sh  # the tests are scripts/test.sh's to build
 out=${OUT:-out/paper}
 args=(run --suite scenarios/suites/paper_tables.json --out "$out")
 [[ -n "${REPEATS:-}" ]] && args+=(--repeats "$REPEATS")

@@ -2,6 +2,7 @@
 # Installs what bathbench needs from Debian's packages (only what is missing), then configures
 # and builds into build/. Idempotent: a second run installs nothing and rebuilds only changes.
 #   BUILD_DIR=build  BUILD_TYPE=Release (when not set)  JOBS=$(nproc)
+#   TARGETS="bathbench ..." builds only those (scripts/run.sh: the command line alone)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -27,5 +28,7 @@ cmake_args=(-S . -B "$build_dir")
 # Release unless the user chose otherwise (the CMakeLists defaults to Release too).
 [[ -n "${BUILD_TYPE:-}" ]] && cmake_args+=(-DCMAKE_BUILD_TYPE="$BUILD_TYPE")
 cmake "${cmake_args[@]}" >/dev/null
-cmake --build "$build_dir" -j "$jobs"
-echo "setup: built $build_dir/bin/bathbench" >&2
+targets=()
+for t in ${TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
+echo "setup: built ${TARGETS:-everything} in $build_dir (the command line: $build_dir/bin/bathbench)" >&2
