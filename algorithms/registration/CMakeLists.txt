@@ -9,13 +9,14 @@ target_link_libraries(bathbench_registration PUBLIC Eigen3::Eigen PRIVATE bathbe
 set_source_files_properties(pcl_stages.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 
 # Variants (issue 8): fast_track, its helpers and regional are Eigen only; PCL and Open3D stay in
-# their backend files (Open3D linked PRIVATE, its headers only in o3d_*.cpp).
+# their backend files (Open3D linked PRIVATE, its headers only in o3d_*.cpp; o3d_common.hpp
+# forward-declares what it needs).
 # Open3D is found in the top-level CMakeLists.txt, so its imported target is visible everywhere.
 find_package(OpenMP REQUIRED)
 target_sources(bathbench_registration PRIVATE
   fast_track_map.cpp fast_track_icp.cpp fast_track.cpp regional.cpp
   pcl_p2plane.cpp pcl_gicp.cpp pcl_ndt.cpp
-  o3d_ransac_icp.cpp o3d_fgr_icp.cpp o3d_p2plane.cpp)
+  o3d_common.cpp o3d_ransac_icp.cpp o3d_fgr_icp.cpp o3d_p2plane.cpp)
 target_link_libraries(bathbench_registration PRIVATE Open3D::Open3D OpenMP::OpenMP_CXX)
 set_source_files_properties(pcl_p2plane.cpp pcl_gicp.cpp pcl_ndt.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

@@ -9,15 +9,6 @@ namespace {
 
 constexpr std::size_t kMinPoints = 30;  // below this no stage gives a meaningful answer
 
-Eigen::Isometry3d to_isometry(const Eigen::Matrix4f& T) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.matrix() = T.cast<double>();
-  // Re-orthonormalise: float round-off must not leave a slightly non-rigid matrix.
-  const Eigen::Quaterniond q(out.linear());
-  out.linear() = q.normalized().toRotationMatrix();
-  return out;
-}
-
 stages::PointCloud::Ptr select(const stages::PointCloud::Ptr& cloud, const std::vector<int>& ids) {
   stages::PointCloud::Ptr out(new stages::PointCloud);
   pcl::copyPointCloud(*cloud, ids, *out);
@@ -159,7 +150,7 @@ RegistrationResult align_coarse_fine(const Cloud& source, const Cloud& target,
   // PCL's SAC-IA scores a non-identity guess first and reports "not converged" when no
   // hypothesis beats it; its result is then the guess itself, which the fine stage refines (the
   // warm-started track protocol hits this on small frame-to-frame motions).
-  run_fine(src, tgt, to_isometry(coarse.T_target_source), s, result);
+  run_fine(src, tgt, stages::to_isometry(coarse.T_target_source), s, result);
   result.stages.total_s = total.seconds();
   return result;
 }

@@ -1,19 +1,16 @@
 // `o3d_p2plane`: Open3D's point-to-plane ICP (RegistrationICP with
 // TransformationEstimationPointToPlane) from the initial guess, on voxel-grid clouds (issue 8).
-#include <omp.h>
-
 #include <open3d/geometry/PointCloud.h>
 #include <open3d/pipelines/registration/Registration.h>
-#include <cstdlib>
 #include <stdexcept>
 
+#include "algorithms/registration/o3d_common.hpp"
 #include "algorithms/registration/registry.hpp"
 #include "algorithms/registration/stopwatch.hpp"
 
 namespace bathbench {
 namespace {
 
-constexpr std::size_t kMinPoints = 30;
 namespace o3r = open3d::pipelines::registration;
 
 struct O3dPointToPlaneSettings {
@@ -26,50 +23,6 @@ struct O3dPointToPlaneSettings {
   double min_overlap = 0.3;     ///< share of source inliers below which it has not converged
   int threads = 1;              ///< Open3D's OpenMP threads; 1 keeps the sums in one order
 };
-
-// Open3D sizes its OpenMP loops by utility::EstimateMaxThreads(): omp_get_max_threads() when
-// OMP_NUM_THREADS is set, the physical core count otherwise. Both are set for one align() and
-// restored afterwards, so nothing leaks into the next backend.
-class ScopedOpenMpThreads {
- public:
-  explicit ScopedOpenMpThreads(int threads) : previous_max_(omp_get_max_threads()) {
-    if (const char* env = std::getenv("OMP_NUM_THREADS")) {
-      had_env_ = true;
-      previous_env_ = env;
-    }
-    setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
-    omp_set_num_threads(threads);
-  }
-  ~ScopedOpenMpThreads() {
-    omp_set_num_threads(previous_max_);
-    if (had_env_) {
-      setenv("OMP_NUM_THREADS", previous_env_.c_str(), 1);
-    } else {
-      unsetenv("OMP_NUM_THREADS");
-    }
-  }
-  ScopedOpenMpThreads(const ScopedOpenMpThreads&) = delete;
-  ScopedOpenMpThreads& operator=(const ScopedOpenMpThreads&) = delete;
-
- private:
-  int previous_max_;
-  bool had_env_ = false;
-  std::string previous_env_;
-};
-
-std::shared_ptr<open3d::geometry::PointCloud> to_open3d(const Cloud& cloud, const char* role) {
-  auto out = std::make_shared<open3d::geometry::PointCloud>();
-  out->points_.reserve(cloud.points.size());
-  for (const auto& p : cloud.points) {
-    if (p.allFinite()) out->points_.push_back(p.cast<double>());
-  }
-  if (out->points_.size() < kMinPoints) {
-    throw std::invalid_argument(std::string(role) + " cloud has " +
-                                std::to_string(out->points_.size()) + " finite points; at least " +
-                                std::to_string(kMinPoints) + " are needed");
-  }
-  return out;
-}
 
 class O3dPointToPlaneBackend final : public Backend {
  public:
@@ -101,26 +54,21 @@ class O3dPointToPlaneBackend final : public Backend {
     Stopwatch total;
     Stopwatch watch;
     RegistrationResult result;
-    const auto src_all = to_open3d(source, "source");
-    const auto tgt_all = to_open3d(target, "target");
+    const auto src_all = o3d::to_open3d(source, "source");
+    const auto tgt_all = o3d::to_open3d(target, "target");
     if (s_.threads < 1) throw std::invalid_argument("o3d_p2plane: threads must be >= 1");
-    const ScopedOpenMpThreads threads(s_.threads);
+    const o3d::ScopedOpenMpThreads threads(s_.threads);
     const auto src = src_all->VoxelDownSample(s_.voxel_m);
     const auto tgt = tgt_all->VoxelDownSample(s_.voxel_m);
     result.stages.downsample_s = watch.lap();
-    const open3d::geometry::KDTreeSearchParamHybrid normal_search(s_.normal_radius_m,
-                                                                  s_.normal_max_nn);
-    tgt->EstimateNormals(normal_search, false);
-    tgt->OrientNormalsTowardsCameraLocation(target.sensor_origin.cast<double>());
+    o3d::oriented_normals(*tgt, s_.normal_radius_m, s_.normal_max_nn, target.sensor_origin);
     result.stages.normals_s = watch.lap();
     const auto icp = o3r::RegistrationICP(
         *src, *tgt, s_.max_correspondence_m, T_guess.matrix(),
         o3r::TransformationEstimationPointToPlane(),
         o3r::ICPConvergenceCriteria(s_.relative_rmse, s_.relative_rmse, s_.max_iterations));
     result.stages.fine_s = watch.lap();
-    result.T_target_source.matrix() = icp.transformation_;
-    result.T_target_source.linear() =
-        Eigen::Quaterniond(result.T_target_source.linear()).normalized().toRotationMatrix();
+    result.T_target_source = o3d::to_isometry(icp.transformation_);
     result.converged = icp.fitness_ >= s_.min_overlap;
     result.status =
         result.converged ? "ok" : "overlap " + std::to_string(icp.fitness_) + " below min_overlap";

@@ -3,6 +3,7 @@
 #include <pcl/registration/gicp.h>
 
 #include "algorithms/registration/pcl_stages.hpp"
+#include "algorithms/registration/pcl_variant.hpp"
 #include "algorithms/registration/registry.hpp"
 #include "algorithms/registration/stopwatch.hpp"
 
@@ -21,17 +22,8 @@ struct PclGicpSettings {
   int max_optimizer_iterations = 20;    ///< BFGS steps inside each iteration
 };
 
-class Gicp : public pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> {
- public:
-  int iterations() const { return nr_iterations_; }
-};
-
-Eigen::Isometry3d to_isometry(const Eigen::Matrix4f& T) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.matrix() = T.cast<double>();
-  out.linear() = Eigen::Quaterniond(out.linear()).normalized().toRotationMatrix();
-  return out;
-}
+using Gicp =
+    stages::WithIterations<pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ>>;
 
 class PclGicpBackend final : public Backend {
  public:
@@ -85,11 +77,7 @@ class PclGicpBackend final : public Backend {
     stages::PointCloud aligned;
     gicp.align(aligned, T_guess.matrix().cast<float>());
     result.stages.fine_s = watch.lap();  // GICP's covariances are part of its align()
-    result.T_target_source = to_isometry(gicp.getFinalTransformation());
-    result.converged = gicp.hasConverged();
-    result.status = result.converged ? "ok" : "GICP did not converge";
-    result.iterations = gicp.iterations();
-    result.fitness_m = std::sqrt(gicp.getFitnessScore(s_.max_correspondence_m));
+    stages::finish_fine(gicp, s_.max_correspondence_m, "GICP", result);
     result.n_source = static_cast<int>(src->size());
     result.n_target = static_cast<int>(tgt->size());
     result.stages.total_s = total.seconds();

@@ -3,6 +3,7 @@
 #include <pcl/registration/ndt.h>
 
 #include "algorithms/registration/pcl_stages.hpp"
+#include "algorithms/registration/pcl_variant.hpp"
 #include "algorithms/registration/registry.hpp"
 #include "algorithms/registration/stopwatch.hpp"
 
@@ -22,17 +23,7 @@ struct PclNdtSettings {
   double transformation_epsilon = 1e-6;  ///< stop when a step's 6-vector (m, rad) is shorter
 };
 
-class Ndt : public pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ> {
- public:
-  int iterations() const { return nr_iterations_; }
-};
-
-Eigen::Isometry3d to_isometry(const Eigen::Matrix4f& T) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.matrix() = T.cast<double>();
-  out.linear() = Eigen::Quaterniond(out.linear()).normalized().toRotationMatrix();
-  return out;
-}
+using Ndt = stages::WithIterations<pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ>>;
 
 class PclNdtBackend final : public Backend {
  public:
@@ -75,11 +66,7 @@ class PclNdtBackend final : public Backend {
     stages::PointCloud aligned;
     ndt.align(aligned, T_guess.matrix().cast<float>());
     result.stages.fine_s = watch.lap();
-    result.T_target_source = to_isometry(ndt.getFinalTransformation());
-    result.converged = ndt.hasConverged();
-    result.status = result.converged ? "ok" : "NDT did not converge";
-    result.iterations = ndt.iterations();
-    result.fitness_m = std::sqrt(ndt.getFitnessScore(0.01));
+    stages::finish_fine(ndt, 0.01, "NDT", result);
     result.n_source = static_cast<int>(src->size());
     result.n_target = static_cast<int>(tgt->size());
     result.stages.total_s = total.seconds();

@@ -4,6 +4,7 @@
 #include <pcl/registration/icp.h>
 
 #include "algorithms/registration/pcl_stages.hpp"
+#include "algorithms/registration/pcl_variant.hpp"
 #include "algorithms/registration/registry.hpp"
 #include "algorithms/registration/stopwatch.hpp"
 
@@ -22,11 +23,8 @@ struct PclPointToPlaneSettings {
   int threads = 1;                      ///< OpenMP threads of the normal estimate
 };
 
-// ICP exposes its iteration count only to subclasses.
-class Icp : public pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> {
- public:
-  int iterations() const { return nr_iterations_; }
-};
+using Icp = stages::WithIterations<
+    pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal>>;
 
 NormalPointCloud::Ptr with_normals(const stages::PointCloud::Ptr& cloud, double radius_m,
                                    const Eigen::Vector3f& viewpoint, int threads) {
@@ -38,13 +36,6 @@ NormalPointCloud::Ptr with_normals(const stages::PointCloud::Ptr& cloud, double 
     if (std::isfinite(p.normal_x)) finite->push_back(p);
   }
   return finite;
-}
-
-Eigen::Isometry3d to_isometry(const Eigen::Matrix4f& T) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.matrix() = T.cast<double>();
-  out.linear() = Eigen::Quaterniond(out.linear()).normalized().toRotationMatrix();
-  return out;
 }
 
 class PclPointToPlaneBackend final : public Backend {
@@ -99,11 +90,7 @@ class PclPointToPlaneBackend final : public Backend {
     NormalPointCloud aligned;
     icp.align(aligned, T_guess.matrix().cast<float>());
     result.stages.fine_s = watch.lap();
-    result.T_target_source = to_isometry(icp.getFinalTransformation());
-    result.converged = icp.hasConverged();
-    result.status = result.converged ? "ok" : "ICP did not converge";
-    result.iterations = icp.iterations();
-    result.fitness_m = std::sqrt(icp.getFitnessScore(s_.max_correspondence_m));
+    stages::finish_fine(icp, s_.max_correspondence_m, "ICP", result);
     result.n_source = static_cast<int>(src_n->size());
     result.n_target = static_cast<int>(tgt_n->size());
     result.stages.total_s = total.seconds();

@@ -43,6 +43,13 @@ PointCloud::Ptr to_pcl(const Cloud& cloud, std::size_t min_points, const char* r
   return out;
 }
 
+Eigen::Isometry3d to_isometry(const Eigen::Matrix4f& T) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.matrix() = T.cast<double>();
+  out.linear() = Eigen::Quaterniond(out.linear()).normalized().toRotationMatrix();
+  return out;
+}
+
 PointCloud::Ptr voxel_downsample(const PointCloud::Ptr& cloud, double voxel_m) {
   PointCloud::Ptr out(new PointCloud);
   if (voxel_m <= 0.0) {

@@ -20,6 +20,10 @@ using ShapeContextCloud = pcl::PointCloud<pcl::ShapeContext1980>;
 /// Finite points only; throws std::invalid_argument when fewer than `min_points` remain.
 PointCloud::Ptr to_pcl(const Cloud& cloud, std::size_t min_points, const char* role);
 
+/// A rigid transform from PCL's float matrix, its rotation re-orthonormalised (float round-off
+/// must not leave a slightly non-rigid matrix).
+Eigen::Isometry3d to_isometry(const Eigen::Matrix4f& T);
+
 /// VoxelGrid with the centroid of each voxel (Eq. 3). voxel_m <= 0 returns a copy.
 PointCloud::Ptr voxel_downsample(const PointCloud::Ptr& cloud, double voxel_m);
 
