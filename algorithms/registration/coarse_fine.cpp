@@ -16,9 +16,10 @@ stages::PointCloud::Ptr select(const stages::PointCloud::Ptr& cloud, const std::
 }
 
 // The fine stage on clouds already converted; fills the fine fields of `result`.
-void run_fine(const stages::PointCloud::Ptr& source, const stages::PointCloud::Ptr& target,
-              const Eigen::Isometry3d& guess, const CoarseFineSettings& s,
-              RegistrationResult& result) {
+// Returns the share of fine source points paired in ICP's last iteration.
+double run_fine(const stages::PointCloud::Ptr& source, const stages::PointCloud::Ptr& target,
+                const Eigen::Isometry3d& guess, const CoarseFineSettings& s,
+                RegistrationResult& result) {
   Stopwatch watch;
   const auto fine_source = stages::voxel_downsample(source, s.fine_voxel_m);
   const auto fine_target = stages::voxel_downsample(target, s.fine_voxel_m);
@@ -32,6 +33,7 @@ void run_fine(const stages::PointCloud::Ptr& source, const stages::PointCloud::P
   result.fitness_m = icp.rmse_m;
   result.converged = icp.converged;
   result.status = icp.converged ? "ok" : "ICP did not converge";
+  return fine_source->empty() ? 0.0 : icp.pairs / static_cast<double>(fine_source->size());
 }
 
 }  // namespace
@@ -82,6 +84,13 @@ void bind_coarse_fine(SettingsTable& table, CoarseFineSettings& s, Descriptor de
   table.add("seed", &s.sac.seed, "", "seed of SAC-IA's sampling");
   bind_fine(table, s);
   table.add("threads", &s.threads, "", "threads for normals and descriptors");
+  table.add("track_skip_coarse", &s.track_skip_coarse,
+            "from a non-identity guess run ICP alone first and skip the coarse stage when that "
+            "fit is good (off: the paper's method runs in full on every frame)");
+  table.add("track_min_overlap", &s.track_min_overlap, "",
+            "the skip needs at least this share of the fine source points paired");
+  table.add("track_max_fitness_m", &s.track_max_fitness_m, "m",
+            "the skip needs an ICP inlier RMSE of at most this");
 }
 
 RegistrationResult align_fine_only(const Cloud& source, const Cloud& target,
@@ -103,6 +112,18 @@ RegistrationResult align_coarse_fine(const Cloud& source, const Cloud& target,
   RegistrationResult result;
   const auto src = stages::to_pcl(source, kMinPoints, "source");
   const auto tgt = stages::to_pcl(target, kMinPoints, "target");
+  StageTimes tried;  // the fine stage's first try, when the skip was tried and failed
+  if (s.track_skip_coarse && !T_guess.isApprox(Eigen::Isometry3d::Identity())) {
+    const double overlap = run_fine(src, tgt, T_guess, s, result);
+    if (result.converged && overlap >= s.track_min_overlap &&
+        result.fitness_m <= s.track_max_fitness_m) {
+      result.stages.total_s = total.seconds();
+      return result;
+    }
+    tried = result.stages;
+    result = RegistrationResult{};  // a poor fit: the whole flow, as without the skip
+    watch.lap();
+  }
   const auto src_down = stages::voxel_downsample(src, s.voxel_m);
   const auto tgt_down = stages::voxel_downsample(tgt, s.voxel_m);
   result.stages.downsample_s = watch.lap();
@@ -151,6 +172,8 @@ RegistrationResult align_coarse_fine(const Cloud& source, const Cloud& target,
   // hypothesis beats it; its result is then the guess itself, which the fine stage refines (the
   // warm-started track protocol hits this on small frame-to-frame motions).
   run_fine(src, tgt, stages::to_isometry(coarse.T_target_source), s, result);
+  result.stages.downsample_s += tried.downsample_s;
+  result.stages.fine_s += tried.fine_s;
   result.stages.total_s = total.seconds();
   return result;
 }

@@ -27,6 +27,15 @@ struct CoarseFineSettings {
   double fine_voxel_m = 0.004;
   PointToPointIcpSettings icp;
   int threads = 1;  ///< OpenMP threads for normals and descriptors (outputs do not depend on it)
+  /// Track protocol (issue 8): from a non-identity guess run the fine stage alone first and keep
+  /// it when its fit is good, else run the whole flow. Off by default: Tables 1-2 measure the
+  /// paper's method, coarse stage included, on every frame.
+  bool track_skip_coarse = false;
+  double track_min_overlap = 0.7;  ///< the skip needs this share of source points paired...
+  /// [m] ...and an inlier RMSE of at most this: point-to-point pairs of two independent 4 mm
+  /// voxel clouds of one surface sit ~2.4 mm apart (patch, 1 mm noise); 3.5 mm leaves room for
+  /// a bending back and fails a guess off by about a voxel or more.
+  double track_max_fitness_m = 0.0035;
 };
 
 /// Adds the settings that the flow with these stages reads.

@@ -95,6 +95,49 @@ TEST_P(CoarseFine, SameInputSameBytes) {
 INSTANTIATE_TEST_SUITE_P(Backends, CoarseFine,
                          ::testing::Values("paper", "3dcs_icp", "standard_cf"));
 
+// Track protocol (issue 8): with track_skip_coarse on, a near warm start runs ICP alone; a poor
+// one falls back to the whole flow. Off by default, so Tables 1-2 run the paper's method.
+TEST(Paper, TrackSkipCoarseRunsIcpAloneFromANearGuessAndFallsBackFromAPoorOne) {
+  for (const std::string name : {"paper", "3dcs_icp", "standard_cf"}) {
+    EXPECT_EQ(make_backend(name)->settings().find("track_skip_coarse").default_value, "false")
+        << name;
+  }
+  const Eigen::Isometry3d truth = known_motion({8.0, 0.030});
+  const Cloud source = patch_cloud(11, Eigen::Isometry3d::Identity());
+  const Cloud target = patch_cloud(22, truth);
+  const Eigen::Vector3d centre = back_patch_centre(BackPatchSettings{});
+  // About one frame of motion off the truth (0.5 deg, 2 mm), and a poor guess (25 deg, 60 mm).
+  const auto off = [&](double deg, double m) {
+    return truth * Eigen::Translation3d(centre + Eigen::Vector3d(m, 0.0, 0.0)) *
+           Eigen::AngleAxisd(deg * M_PI / 180.0, Eigen::Vector3d(1, 0, 0)) *
+           Eigen::Translation3d(-centre);
+  };
+  auto backend = make_backend("paper");
+  backend->settings().set("track_skip_coarse", "true");
+  const auto near = backend->align(source, target, off(0.5, 0.002));
+  ASSERT_TRUE(near.converged) << near.status;
+  EXPECT_EQ(near.stages.coarse_s, 0.0);
+  EXPECT_EQ(near.n_keypoints_source, 0);  // no keypoint stage ran
+  const Error near_error = error_of(near.T_target_source, truth);
+  std::printf("[ paper skip ] near guess: %.3f deg, %.2f mm, %.2f s\n", near_error.rotation_deg,
+              near_error.centre_mm, near.stages.total_s);
+  EXPECT_LT(near_error.rotation_deg, 1.0);
+  EXPECT_LT(near_error.centre_mm, 3.0);
+
+  const auto poor = backend->align(source, target, off(25.0, 0.060));
+  ASSERT_TRUE(poor.converged) << poor.status;
+  EXPECT_GT(poor.stages.coarse_s, 0.0);  // the fall-back ran SAC-IA
+  const Error poor_error = error_of(poor.T_target_source, truth);
+  std::printf("[ paper skip ] poor guess: %.3f deg, %.2f mm, %.2f s\n", poor_error.rotation_deg,
+              poor_error.centre_mm, poor.stages.total_s);
+  EXPECT_LT(poor_error.rotation_deg, 1.0);
+  EXPECT_LT(poor_error.centre_mm, 3.0);
+
+  backend->settings().set("track_skip_coarse", "false");
+  const auto full = backend->align(source, target, off(0.5, 0.002));
+  EXPECT_GT(full.stages.coarse_s, 0.0);
+}
+
 TEST(Icp, RecoversFromAGuessTwoDegreesFiveMillimetresOff) {
   const Eigen::Isometry3d truth = known_motion({8.0, 0.030});
   const Cloud source = patch_cloud(31, Eigen::Isometry3d::Identity());
