@@ -164,8 +164,8 @@ TEST(Suite, ShippedSuitesParseAndNameExistingFilesAndBackends) {
   }
   const Suite paper = load_suite(kSuites + "paper_tables.json", "out");
   EXPECT_EQ(paper.sequences.size(), 8u);  // 4 postures x 2 subjects
-  EXPECT_EQ(paper.protocols, std::vector<std::string>{"pair"});
-  EXPECT_EQ(build_matrix(paper).size(), 24u);
+  EXPECT_EQ(paper.protocols, (std::vector<std::string>{"pair", "scene"}));
+  EXPECT_EQ(build_matrix(paper).size(), 32u);  // pair: 8 x 3 variants; scene: 8 x paper
   Suite all = load_suite(kSuites + "variants.json", "out");
   expand_all_variants(all, backend_names());
   EXPECT_EQ(all.variants.size(), backend_names().size());
