@@ -1,10 +1,6 @@
 #include "bench/harness/scene_protocol.hpp"
 
 #include <chrono>
-#include <cmath>
-#include <iomanip>
-#include <map>
-#include <sstream>
 
 #include "algorithms/pipeline/pipeline_settings.hpp"
 #include "algorithms/pipeline/scene_pipeline.hpp"
@@ -25,17 +21,6 @@ void put_path_error(json& r, const PathError& e) {
   r["path_tangential_max_mm"] = e.tangential_max_m * 1e3;
   r["path_within_tolerance"] = e.within_share;
   r["path_points_scored"] = e.n_points;
-}
-
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "–";
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << v;
-  return out.str();
-}
-
-double get(const json& r, const char* key) {
-  return r.contains(key) && r[key].is_number() ? r[key].get<double>() : NAN;
 }
 
 }  // namespace
@@ -93,43 +78,6 @@ std::vector<json> run_scene(const ProtocolContext& c) {
   }
   for (int k = 0; k < c.warmup + c.repeats; ++k) c.tick(k == 0 ? "scene" : "scene (runs once)");
   return {record};
-}
-
-Table path_table(const json& results) {
-  // Mean over subjects and repeats of each (posture, variant) cell.
-  std::map<std::pair<std::string, std::string>, std::vector<const json*>> cells;
-  for (const json& r : results.at("runs"))
-    if (r.value("protocol", "") == "scene")
-      cells[{r.value("posture", ""), r.value("variant", r.value("backend", ""))}].push_back(&r);
-  const char* keys[] = {"seg_iou",
-                        "path_rmse_mm",
-                        "path_max_mm",
-                        "path_normal_max_mm",
-                        "path_tangential_max_mm",
-                        "path_within_tolerance"};
-  Table t;
-  t.markdown =
-      "# Table 3: path error of the scene protocol (bow path, mean over subjects)\n\n"
-      "Brush tolerance: 12 mm along the skin normal (bristles), 37.5 mm tangential (head "
-      "radius).\n\n| posture | variant | seg IoU | path RMSE [mm] | max [mm] | normal max [mm] | "
-      "tangential max [mm] | within tolerance [%] |\n|---|---|---|---|---|---|---|---|\n";
-  t.csv =
-      "posture,variant,subjects_and_repeats,seg_iou,path_rmse_mm,path_max_mm,"
-      "path_normal_max_mm,path_tangential_max_mm,path_within_tolerance\n";
-  for (const auto& [cell, runs] : cells) {
-    double v[6] = {0, 0, 0, 0, 0, 0};
-    for (int k = 0; k < 6; ++k) {
-      for (const json* r : runs) v[k] += get(*r, keys[k]);
-      v[k] /= static_cast<double>(runs.size());
-    }
-    t.markdown += "| " + cell.first + " | " + cell.second + " | " + fixed(v[0], 3) + " | " +
-                  fixed(v[1], 2) + " | " + fixed(v[2], 2) + " | " + fixed(v[3], 2) + " | " +
-                  fixed(v[4], 2) + " | " + fixed(100.0 * v[5], 1) + " |\n";
-    t.csv += cell.first + "," + cell.second + "," + std::to_string(runs.size());
-    for (double x : v) t.csv += "," + (std::isfinite(x) ? fixed(x, 6) : std::string());
-    t.csv += "\n";
-  }
-  return t;
 }
 
 }  // namespace bathbench::harness

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "bench/harness/protocols.hpp"  // median
-#include "bench/harness/scene_protocol.hpp"
 #include "datasets/io/atomic_file.hpp"
 
 namespace bathbench::harness {
@@ -408,6 +407,51 @@ Table track_table(const json& results) {
           << csv_number(frames) << "," << csv_number(lat) << "," << csv_number(p95) << ","
           << csv_number(rmse) << "," << csv_number(floor_mm) << "," << ok << "," << runs.size()
           << "\n";
+    }
+  }
+  return {md.str(), csv.str()};
+}
+
+Table path_table(const json& results) {
+  const View view = make_view(results, "scene");
+  std::ostringstream md, csv;
+  md << "# Table 3: path error of the paper's pipeline (scene protocol)\n\n"
+     << "Preprocessing, back segmentation and the bow path on the first frame, each visited frame "
+        "registered onto the previous one and the path moved with it (Section 3.3). Errors of "
+        "the moved path against where its skin points really went, pooled over the frames, in "
+        "mm; the brush tolerance is 12 mm along the skin normal (bristles) and 37.5 mm "
+        "tangential (brush head radius). Each value: the mean over subjects.\n\n"
+     << meta_line(results) << "\n\n"
+     << "| posture | backend | frames | seg. IoU | path RMSE (mm) | max (mm) | normal max (mm) | "
+        "tangential max (mm) | within tolerance (%) | flagged frames | ok / runs |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  csv << "posture,variant,backend,label,frames,seg_iou,path_rmse_mm,path_max_mm,"
+         "path_normal_max_mm,path_tangential_max_mm,path_within_tolerance,frames_flagged,ok,"
+         "runs\n";
+  const char* keys[] = {"seg_iou",
+                        "path_rmse_mm",
+                        "path_max_mm",
+                        "path_normal_max_mm",
+                        "path_tangential_max_mm",
+                        "path_within_tolerance",
+                        "frames_flagged"};
+  for (const auto& posture : view.postures) {
+    for (const auto& c : view.columns) {
+      const auto it = view.cells.find({posture, c.variant});
+      if (it == view.cells.end()) continue;
+      const auto& runs = it->second;
+      double v[7];
+      for (int k = 0; k < 7; ++k) v[k] = per_sequence_mean(runs, keys[k]);
+      const double frames = per_sequence_mean(runs, "frames");
+      const int ok = count_ok(runs);
+      md << "| " << posture_title(posture) << " | " << column_title(c) << " | " << fixed(frames, 0)
+         << " | " << fixed(v[0], 3) << " | " << fixed(v[1], 2) << " | " << fixed(v[2], 2) << " | "
+         << fixed(v[3], 2) << " | " << fixed(v[4], 2) << " | " << fixed(100.0 * v[5], 1) << " | "
+         << fixed(v[6], 1) << " | " << ok << " / " << runs.size() << " |\n";
+      csv << posture << "," << c.variant << "," << c.backend << ",\"" << c.label << "\","
+          << csv_number(frames);
+      for (double x : v) csv << "," << csv_number(x);
+      csv << "," << ok << "," << runs.size() << "\n";
     }
   }
   return {md.str(), csv.str()};

@@ -20,6 +20,10 @@ Table runtime_table(const nlohmann::json& results);
 Table rmse_table(const nlohmann::json& results);
 /// Track protocol: per-frame latency (median, p95) and the accumulated error at the last frame.
 Table track_table(const nlohmann::json& results);
+/// Table 3, scene protocol: per posture x variant (mean over subjects) segmentation IoU, path
+/// RMSE and maximum, normal and tangential maxima, the share of path points within the
+/// 12 mm / 37.5 mm brush tolerance, and the frames the path did not follow.
+Table path_table(const nlohmann::json& results);
 bool has_protocol(const nlohmann::json& results, const std::string& protocol);
 
 /// Writes table1_runtime.{md,csv}, table2_rmse.{md,csv} and (with track runs)

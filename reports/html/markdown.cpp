@@ -66,11 +66,18 @@ bool is_separator(const std::string& row) {
 }
 
 // A cell that reads as a number is right-aligned, as tables of numbers should be.
+// A cell that starts with a number standing alone ("3.04 [2.9–3.2]", "6 / 6", "12 %"), not a
+// name that starts with a digit ("3Dcs-ICP").
 bool numeric(const std::string& c) {
   if (c.empty()) return false;
   const char f = c.front();
-  return (f >= '0' && f <= '9') ||
-         ((f == '-' || f == '+') && c.size() > 1 && c[1] >= '0' && c[1] <= '9');
+  if (!((f >= '0' && f <= '9') ||
+        ((f == '-' || f == '+') && c.size() > 1 && c[1] >= '0' && c[1] <= '9'))) {
+    return false;
+  }
+  std::size_t k = (f == '-' || f == '+') ? 1 : 0;
+  while (k < c.size() && ((c[k] >= '0' && c[k] <= '9') || c[k] == '.')) ++k;
+  return k == c.size() || c[k] == ' ' || c[k] == '%';
 }
 
 }  // namespace

@@ -64,7 +64,8 @@ TEST(SceneProtocol, RecordsScoresFiguresAndTable3) {
 
   write_tables(out.string(), results);
   const std::string table3 = read_file((out / "table3_path.md").string());
-  EXPECT_NE(table3.find("| tilt | icp |"), std::string::npos) << table3;
+  EXPECT_NE(table3.find("| tilting | ICP | 3 | "), std::string::npos) << table3;
+  EXPECT_NE(table3.find(" | 0.0 | 1 / 1 |"), std::string::npos) << table3;  // none flagged, ok
   EXPECT_TRUE(fs::exists(out / "table3_path.csv"));
   fs::remove_all(out);
 }

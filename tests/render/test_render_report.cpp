@@ -300,6 +300,15 @@ TEST(Markdown, PipeTablesHeadingsAndEscaping) {
   EXPECT_NE(html.find("<li><strong>two</strong></li>"), std::string::npos) << html;
 }
 
+TEST(Markdown, NumbersAlignRightNamesStartingWithADigitDoNot) {
+  const std::string html = markdown_to_html(
+      "| a | b | c | d |\n|---|---|---|---|\n| 3Dcs-ICP | 3.04 [2.9–3.2] | 6 / 6 | -1.5 |\n");
+  EXPECT_NE(html.find("<td>3Dcs-ICP</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td class=\"num\">3.04 [2.9–3.2]</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td class=\"num\">6 / 6</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td class=\"num\">-1.5</td>"), std::string::npos) << html;
+}
+
 TEST(SvgChart, OneBarPerValueAndNaForMissing) {
   BarChart c;
   c.title = "t";
