@@ -64,8 +64,13 @@ TEST_P(CoarseFine, RecoversEightDegreesThirtyMillimetresFromIdentity) {
 }
 
 // Forward and inverse agree: target onto source gives the inverse motion. Asserted for `paper`
-// only: on this patch 3dcs_icp's round trip is 6.7 mm and standard_cf's 3.2 mm off (measured;
-// the foundation issue stays open for them).
+// only: on this patch 3dcs_icp's round trip is 6.7 mm and standard_cf's 3.2 mm off, and over
+// five seed pairs paper's too exceeds 3 mm on two (3.9, 3.1 mm). Measured cause: not the coarse
+// stage (ICP converges from SAC-IA starts 1-47 mm off) but Eq. 9 itself, whose landscape along
+// the back's weakly constrained tangential directions is rough at the sampling scale, so ICP
+// stops at an exact fixed point about 2 mm from the minimum on the side it came from (also on a
+// noise-free patch). Finer voxels, more iterations, a two-step cut-off, symmetric pairs or a
+// denser target did not bring every round trip under 3 mm (issue 2 stays open for them).
 TEST(Paper, ForwardAndInverseAgree) {
   const Eigen::Isometry3d truth = known_motion({8.0, 0.030});
   const Cloud source = patch_cloud(11, Eigen::Isometry3d::Identity());
