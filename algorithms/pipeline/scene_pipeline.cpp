@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 namespace bathbench {
 
@@ -42,7 +43,6 @@ FrameBack extract_back(const PointTable& frame, const PointTable* background,
   record.landmarks = seg.landmarks;
 
   FrameBack out;
-  out.body_chair = body_chair;
   for (std::size_t k = 0; k < pre.indices.size(); ++k) {
     if (!seg.back[k]) continue;
     out.back_indices.push_back(pre.indices[k]);
@@ -50,6 +50,7 @@ FrameBack extract_back(const PointTable& frame, const PointTable* background,
     out.back_chair.push_back(body_chair[k]);
     out.quadrant.push_back(seg.quadrant[k]);
   }
+  out.body_chair = std::move(body_chair);  // kept for the figures, not copied per frame
   record.n_back = static_cast<int>(out.back_indices.size());
   if (frame.has_ground_truth()) {
     record.has_truth = true;

@@ -1,8 +1,5 @@
 #include "bench/harness/scene_figures.hpp"
 
-#include <cmath>
-#include <limits>
-
 namespace bathbench::harness {
 namespace {
 
@@ -11,16 +8,6 @@ report::Points to_chair(const std::vector<PathPoint>& path, const Eigen::Isometr
   out.reserve(path.size());
   for (const PathPoint& p : path) out.push_back((T * p.position).cast<float>());
   return out;
-}
-
-Eigen::Vector3f on_skin(const report::Points& back, double x, double y) {
-  // The back point nearest to (x, y) lends its depth, so key points sit on the skin.
-  float best = std::numeric_limits<float>::max(), z = 0.0f;
-  for (const auto& p : back) {
-    const float d = std::hypot(p.x() - static_cast<float>(x), p.y() - static_cast<float>(y));
-    if (d < best) best = d, z = p.z();
-  }
-  return {static_cast<float>(x), static_cast<float>(y), z};
 }
 
 }  // namespace
@@ -40,11 +27,12 @@ std::vector<report::FigureInfo> write_scene_figures(const std::string& out_dir, 
 
   // Figure 5: regions of frame 0 with the landmarks of Section 3.1.
   const BackLandmarks& m = run.frames.front().landmarks;
-  report::RegionFigureInput regions = report::regions_from_quadrants(
-      s.back0, s.quadrant0, m.x_centre, m.y_waist, m.y_hip, m.y_shoulder);
+  std::vector<Eigen::Vector2f> key_points;
   for (const Eigen::Vector2d& k : {m.hip_left, m.hip_right, m.shoulder_left, m.shoulder_right}) {
-    regions.key_points.push_back(on_skin(s.back0, k.x(), k.y()));
+    key_points.push_back(k.cast<float>());
   }
+  const report::RegionFigureInput regions = report::regions_from_quadrants(
+      s.back0, s.quadrant0, m.x_centre, m.y_waist, m.y_hip, m.y_shoulder, key_points);
   written.push_back(report::write_regions_figure(report::figure_path(out_dir, "regions", label),
                                                  regions, render::View::back, label, chair));
 

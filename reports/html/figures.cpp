@@ -185,7 +185,8 @@ FigureInfo write_back_figure(const std::string& png_path, const Points& body, co
 
 RegionFigureInput regions_from_quadrants(const Points& points, const std::vector<std::int8_t>& q,
                                          double x_centre, double y_waist, double y_hip,
-                                         double y_shoulder) {
+                                         double y_shoulder,
+                                         const std::vector<Eigen::Vector2f>& key_points_xy) {
   if (q.size() != points.size()) {
     throw std::invalid_argument("regions_from_quadrants: " + std::to_string(q.size()) +
                                 " quadrants for " + std::to_string(points.size()) + " points");
@@ -237,6 +238,7 @@ RegionFigureInput regions_from_quadrants(const Points& points, const std::vector
           on_skin(static_cast<float>(x_lo + t * (x_hi - x_lo)), static_cast<float>(y_waist)));
     }
   }
+  for (const auto& k : key_points_xy) r.key_points.push_back(on_skin(k.x(), k.y()));
   return r;
 }
 

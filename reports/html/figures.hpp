@@ -68,11 +68,12 @@ struct RegionFigureInput {
 /// The pipeline's region division as figure input, in the chair frame (Y up): quadrant per point
 /// as algorithms/pipeline/regions.hpp numbers it (bit 0 right, bit 1 lower, −1 not back). The
 /// spine line runs at x_centre from y_hip to y_shoulder and the waist line at y_waist across the
-/// back, each laid on the skin (the depth of the nearest back points). Key points: leave empty
-/// or fill in afterwards.
+/// back, each laid on the skin (the depth of the nearest back points); so are the key points
+/// given as (x, y), e.g. the hip and shoulder points of Section 3.1.
 RegionFigureInput regions_from_quadrants(const Points& points_chair,
                                          const std::vector<std::int8_t>& quadrant, double x_centre,
-                                         double y_waist, double y_hip, double y_shoulder);
+                                         double y_waist, double y_hip, double y_shoulder,
+                                         const std::vector<Eigen::Vector2f>& key_points_xy = {});
 
 FigureInfo write_regions_figure(const std::string& png_path, const RegionFigureInput& regions,
                                 render::View view = render::View::back,

@@ -284,6 +284,14 @@ TEST(RegionsFigure, QuadrantsAndLinesOnTheSkin) {
   EXPECT_NEAR(r.waist_line.back().x(), 0.2f, 1e-6f);
   // The nearest grid point is at most 5 mm away in x: z within 0.5 · (0.2² − 0.195²) of the skin.
   for (const auto& x : r.waist_line) EXPECT_NEAR(x.z(), 0.1f - 0.5f * x.x() * x.x(), 1.1e-3f);
+  EXPECT_TRUE(r.key_points.empty());
+  // Key points given as (x, y) are laid on the skin too (grid points: exactly).
+  const RegionFigureInput k =
+      regions_from_quadrants(p, q, 0.0, 0.3, 0.05, 0.55, {{-0.1f, 0.05f}, {0.2f, 0.55f}});
+  ASSERT_EQ(k.key_points.size(), 2u);
+  EXPECT_NEAR(k.key_points[0].z(), 0.1f - 0.5f * 0.01f, 1e-6f);
+  EXPECT_NEAR(k.key_points[1].z(), 0.1f - 0.5f * 0.04f, 1e-6f);
+  EXPECT_NEAR(k.key_points[1].x(), 0.2f, 1e-6f);
   EXPECT_THROW(regions_from_quadrants(p, {0}, 0, 0, 0, 0), std::invalid_argument);
 }
 
