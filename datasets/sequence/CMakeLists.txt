@@ -2,6 +2,7 @@
 # sequence, and the bathbench.sequence/1 folder reader and writer. Eigen + JSON, never PCL.
 add_library(bathbench_sequence STATIC
   scenario.cpp
+  session.cpp
   camera_model.cpp
   rasterizer.cpp
   bath_scene.cpp

@@ -12,6 +12,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kScenarioFormat = "bathbench.scenario/1";
+constexpr const char* kSessionFormat = "bathbench.session/1";
 constexpr double kPi = 3.14159265358979323846;
 
 // The five trunk/arm angles a scenario may set, as they are spelled in the file.
@@ -55,6 +56,13 @@ json defaults() {
         {"end", end},
         {"rigid",
          {{"axis", {0.0, 1.0, 0.0}}, {"angle_deg", 0.0}, {"translation_mm", {0.0, 0.0, 0.0}}}}}},
+      {"start_hold_s", s.start_hold_s},
+      {"segments", json::array()},
+      {"drift",
+       {{"trunk_sigma_deg", s.drift.trunk_sigma_deg},
+        {"arm_sigma_deg", s.drift.arm_sigma_deg},
+        {"pelvis_sigma_mm", s.drift.pelvis_sigma_m * 1e3},
+        {"tau_s", s.drift.tau_s}}},
       {"breathing", {{"amount", s.breathing.amount}, {"rate_hz", s.breathing.rate_hz}}},
       {"sway", {{"amplitude_mm", s.sway.amplitude_m * 1e3}, {"period_s", s.sway.period_s}}},
       {"noise",
@@ -201,13 +209,62 @@ struct Reader {
   }
 };
 
-Scenario to_scenario(const json& root, const std::string& origin) {
+// A session's segments: each an object with posture, amplitude_deg, duration_s and hold_s.
+std::vector<SessionSegment> read_segments(const json& list, const std::string& origin) {
+  std::vector<SessionSegment> segments;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = "segments[" + std::to_string(i) + "]";
+    const json& j = list[i];
+    if (!j.is_object()) fail(origin, key, "expected an object, got " + j.dump());
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (it.key() != "posture" && it.key() != "amplitude_deg" && it.key() != "duration_s" &&
+          it.key() != "hold_s") {
+        fail(origin, key + "." + it.key(), "unknown key");
+      }
+    }
+    const json full = {{"posture", j.value("posture", json())},
+                       {"amplitude_deg", j.value("amplitude_deg", json(0.0))},
+                       {"duration_s", j.value("duration_s", json())},
+                       {"hold_s", j.value("hold_s", json(0.0))}};
+    if (!full["posture"].is_string()) fail(origin, key + ".posture", "missing (a string)");
+    if (!full["duration_s"].is_number()) fail(origin, key + ".duration_s", "missing (a number)");
+    SessionSegment seg;
+    seg.posture = full["posture"].get<std::string>();
+    for (const char* f : {"amplitude_deg", "hold_s"}) {
+      if (!full[f].is_number()) fail(origin, key + "." + f, "expected a number");
+    }
+    const auto number = [&](const char* f, double lo, double hi) {
+      const double v = full[f].get<double>();
+      if (!std::isfinite(v) || v < lo || v > hi) {
+        std::ostringstream os;
+        os << "must be in [" << lo << ", " << hi << "], got " << full[f].dump();
+        fail(origin, key + "." + f, os.str());
+      }
+      return v;
+    };
+    seg.amplitude_deg = number("amplitude_deg", -90.0, 90.0);
+    seg.duration_s = number("duration_s", 0.1, 600.0);
+    seg.hold_s = number("hold_s", 0.0, 3600.0);
+    try {
+      (void)segment_target(seg);
+    } catch (const std::invalid_argument& e) {
+      fail(origin, key + ".posture", e.what());
+    }
+    segments.push_back(seg);
+  }
+  return segments;
+}
+
+Scenario to_scenario(const json& root, const std::string& origin, bool duration_given) {
   const Reader r{root, origin};
   Scenario s;
-  if (r.text("format") != kScenarioFormat) {
+  const std::string format = r.text("format");
+  if (format != kScenarioFormat && format != kSessionFormat) {
     fail(origin, "format",
-         std::string("expected \"") + kScenarioFormat + "\", got \"" + r.text("format") + "\"");
+         std::string("expected \"") + kScenarioFormat + "\" or \"" + kSessionFormat + "\", got \"" +
+             format + "\"");
   }
+  s.session = format == kSessionFormat;
   s.name = r.text("name");
   s.posture = r.text("posture");
   if (s.name.empty()) fail(origin, "name", "missing or empty");
@@ -224,7 +281,19 @@ Scenario to_scenario(const json& root, const std::string& origin) {
          "expected \"procedural\" or \"makehuman:PATH[,target=NAME]\", got \"" + s.body + "\"");
   }
   s.seed = static_cast<uint64_t>(r.integer("seed", 0, int64_t{1} << 53));
-  s.duration_s = r.number("duration_s", 0.01, 3600.0);
+  s.start_hold_s = r.number("start_hold_s", 0.0, 3600.0);
+  s.segments = read_segments(r.at("segments"), origin);
+  if (s.session) {
+    if (s.segments.empty()) fail(origin, "segments", "a session needs at least one segment");
+    if (duration_given) fail(origin, "duration_s", "is computed from a session's segments");
+    s.duration_s = session_duration_s(s.start_hold_s, s.segments);
+    if (s.duration_s > 3600.0) fail(origin, "segments", "more than 3600 s in all");
+  } else {
+    if (!s.segments.empty())
+      fail(origin, "segments", "only a session (" + std::string(kSessionFormat) + ") has segments");
+    if (s.start_hold_s != 0.0) fail(origin, "start_hold_s", "only a session has start_hold_s");
+    s.duration_s = r.number("duration_s", 0.01, 3600.0);
+  }
   s.fps = r.number("fps", 0.1, 1000.0);
   s.frames = static_cast<int>(r.integer("frames", 0, 100000));
   if (s.frames == 1) fail(origin, "frames", "must be 0 (from duration and fps) or at least 2");
@@ -262,6 +331,9 @@ Scenario to_scenario(const json& root, const std::string& origin) {
       fail(origin, "motion.amplitude_deg", "start + amplitude leaves [-90, 90] degrees");
     }
   }
+  if (s.session && s.motion.joint != "none") {
+    fail(origin, "motion.joint", "a session moves through its segments (motion.start only)");
+  }
   const Eigen::Vector3d axis = r.vec3("motion.rigid.axis", 1.0);
   if (axis.norm() < 1e-9) fail(origin, "motion.rigid.axis", "must not be zero");
   s.motion.rigid_axis = axis.normalized();
@@ -270,6 +342,14 @@ Scenario to_scenario(const json& root, const std::string& origin) {
   if (s.motion.rigid_translation_m.norm() > 1.0) {
     fail(origin, "motion.rigid.translation_mm", "must be at most 1000 mm long");
   }
+
+  if (s.session && (s.motion.rigid_angle_deg != 0.0 || !s.motion.rigid_translation_m.isZero())) {
+    fail(origin, "motion.rigid", "is for posture scenarios, not sessions");
+  }
+  s.drift.trunk_sigma_deg = r.number("drift.trunk_sigma_deg", 0.0, 10.0);
+  s.drift.arm_sigma_deg = r.number("drift.arm_sigma_deg", 0.0, 30.0);
+  s.drift.pelvis_sigma_m = r.number("drift.pelvis_sigma_mm", 0.0, 50.0) * 1e-3;
+  s.drift.tau_s = r.number("drift.tau_s", 0.5, 60.0);
 
   s.breathing.amount = r.number("breathing.amount", 0.0, 1.0);
   s.breathing.rate_hz = r.number("breathing.rate_hz", 0.01, 2.0);
@@ -327,14 +407,17 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin,
     throw std::invalid_argument(origin + ": not valid JSON: " + e.what());
   }
   if (!file.is_object()) throw std::invalid_argument(origin + ": expected a JSON object");
-  for (const char* required : {"format", "name", "posture"}) {
+  for (const char* required : {"format", "name"}) {
     if (!file.contains(required)) fail(origin, required, "missing");
   }
   json root = defaults();
+  // A session's posture is "session" unless it says otherwise; a scenario must name one.
+  if (file.at("format") == kSessionFormat) root["posture"] = "session";
+  if (!file.contains("posture") && root["posture"] == "") fail(origin, "posture", "missing");
   merge(root, file, "", origin);
   std::map<std::string, std::string> set;
   for (const std::string& o : overrides) apply_override(root, o, origin, set);
-  Scenario s = to_scenario(root, origin);
+  Scenario s = to_scenario(root, origin, file.contains("duration_s") || set.count("duration_s"));
   s.file = origin;
   s.set = std::move(set);
   s.effective_json = root.dump(2);
@@ -354,21 +437,26 @@ double motion_progress(const Scenario& scenario, double t_s) {
 }
 
 Posture posture_at(const Scenario& scenario, double t_s) {
-  const double a = motion_progress(scenario, t_s);
-  const Posture& p0 = scenario.motion.start;
-  const Posture& p1 = scenario.motion.end;
   Posture p;
-  p.flexion_deg = p0.flexion_deg + a * (p1.flexion_deg - p0.flexion_deg);
-  p.lateral_bend_deg = p0.lateral_bend_deg + a * (p1.lateral_bend_deg - p0.lateral_bend_deg);
-  p.axial_twist_deg = p0.axial_twist_deg + a * (p1.axial_twist_deg - p0.axial_twist_deg);
-  p.trunk_recline_deg = p0.trunk_recline_deg + a * (p1.trunk_recline_deg - p0.trunk_recline_deg);
-  p.arm_swing_deg = p0.arm_swing_deg + a * (p1.arm_swing_deg - p0.arm_swing_deg);
+  if (scenario.session) {
+    p = session_posture_at(scenario.motion.start, scenario.start_hold_s, scenario.segments, t_s);
+  } else {
+    const double a = motion_progress(scenario, t_s);
+    const Posture& p0 = scenario.motion.start;
+    const Posture& p1 = scenario.motion.end;
+    p.flexion_deg = p0.flexion_deg + a * (p1.flexion_deg - p0.flexion_deg);
+    p.lateral_bend_deg = p0.lateral_bend_deg + a * (p1.lateral_bend_deg - p0.lateral_bend_deg);
+    p.axial_twist_deg = p0.axial_twist_deg + a * (p1.axial_twist_deg - p0.axial_twist_deg);
+    p.trunk_recline_deg = p0.trunk_recline_deg + a * (p1.trunk_recline_deg - p0.trunk_recline_deg);
+    p.arm_swing_deg = p0.arm_swing_deg + a * (p1.arm_swing_deg - p0.arm_swing_deg);
+  }
   // Breathing starts exhaled; sway starts centred (both zero at t = 0).
   p.breathing = scenario.breathing.amount *
                 (0.5 - 0.5 * std::cos(2.0 * kPi * scenario.breathing.rate_hz * t_s));
   const double w = 2.0 * kPi / scenario.sway.period_s;
   p.sway_m = scenario.sway.amplitude_m *
              Eigen::Vector3d(std::sin(w * t_s), 0.0, 0.5 * std::sin(0.61 * w * t_s));
+  add_drift(p, scenario.drift, scenario.seed, t_s);
   return p;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
-// A posture scenario (scenarios/postures/*.json): the motion, subject, body, noise and camera of
-// one synthetic sequence. Angles in degrees and lengths in millimetres in the file (as a person
-// would write them); the structs below say the unit of every field.
+// A posture scenario (scenarios/postures/*.json) or a bathing session (scenarios/sessions/*.json):
+// the motion, subject, body, noise and camera of one synthetic sequence. Angles in degrees and
+// lengths in millimetres in the file (as a person would write them); the structs below say the unit
+// of every field.
 #include <map>
 #include <string>
 #include <vector>
 
+#include "datasets/sequence/session.hpp"
 #include "datasets/synthetic/body.hpp"
 
 namespace bathbench {
@@ -61,11 +63,17 @@ struct Scenario {
   std::string posture;  ///< sit_up, tilt, twist, arch, arm_swing, or a test name
   std::string subject = "s1";
   std::string body = "procedural";
+  bool session = false;  ///< read from a bathbench.session/1 file
   uint64_t seed = 1;
   double duration_s = 3.0;  ///< [s] start to end
   double fps = 15.0;        ///< [1/s]
   int frames = 0;           ///< frame count incl. start and end; 0: round(duration*fps) + 1
-  MotionSettings motion;
+  MotionSettings motion;    ///< a session uses motion.start only (its first posture)
+  /// Sessions: the start posture is held for start_hold_s, then each segment follows; the
+  /// duration is theirs (duration_s is computed).
+  double start_hold_s = 0.0;  ///< [s]
+  std::vector<SessionSegment> segments;
+  DriftSettings drift;  ///< involuntary drift (off unless set; any scenario may set it)
   BreathingSettings breathing;
   SwaySettings sway;
   DepthNoiseSettings noise;
@@ -77,15 +85,16 @@ struct Scenario {
   double frame_time_s(int index) const;  ///< evenly spaced from 0 to duration_s
 };
 
-/// Reads a scenario file and applies `key=value` overrides (dotted keys for nested fields,
-/// e.g. motion.amplitude_deg=10). Unknown keys, wrong types and out-of-range values throw
+/// Reads a scenario or session file and applies `key=value` overrides (dotted keys for nested
+/// fields, e.g. motion.amplitude_deg=10). Unknown keys, wrong types and out-of-range values throw
 /// std::invalid_argument naming the file and the key.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 /// The same from JSON text; `origin` names it in messages.
 Scenario parse_scenario(const std::string& json_text, const std::string& origin,
                         const std::vector<std::string>& overrides = {});
 
-/// Posture at time t [s]: smooth easing from start to end, plus breathing and sway.
+/// Posture at time t [s]: smooth easing from start to end (a session: through its segments),
+/// plus breathing, sway and drift.
 Posture posture_at(const Scenario& scenario, double t_s);
 /// The rigid part of the motion at t (identity unless the scenario sets motion.rigid).
 Eigen::Isometry3d rigid_motion_at(const Scenario& scenario, double t_s);

@@ -85,6 +85,16 @@ SyntheticSequence::SyntheticSequence(Scenario scenario, std::unique_ptr<Body> bo
   for (const char* section : {"motion", "breathing", "sway", "noise", "camera"}) {
     info_.generator[section] = effective.at(section).dump();
   }
+  // Sessions and drift only where used, so that a posture scenario's manifest is unchanged.
+  if (scenario_.session) {
+    for (const char* section : {"start_hold_s", "segments"}) {
+      info_.generator[section] = effective.at(section).dump();
+    }
+  }
+  const DriftSettings& d = scenario_.drift;
+  if (d.trunk_sigma_deg > 0.0 || d.arm_sigma_deg > 0.0 || d.pelvis_sigma_m > 0.0) {
+    info_.generator["drift"] = effective.at("drift").dump();
+  }
 }
 
 Mesh SyntheticSequence::posed_mesh(int index) const {
