@@ -5,6 +5,7 @@
 # input (e.g. the suite changed: refresh the baseline with scripts/refresh_baseline.sh).
 #   BUILD_DIR=build  GATE_OUT=(a mktemp folder, removed afterwards unless given)
 #   Further arguments go to `bathbench compare` (e.g. --speed-rel 0.5 --format json).
+# Then runs the gate's self-check (build/bin/gate_selfcheck) when it is built.
 # Needs a built tree (scripts/setup.sh); .ci/run calls it after the tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,4 +35,11 @@ rc=$?
 set -e
 echo "gate: smoke suite ran in ${run_s} s; compare exit code $rc" \
   "(0 pass, 1 regression, 2 unusable input)" >&2
-exit $rc
+((rc == 0)) || exit $rc
+
+# The gate's own check: a backend slowed 20x must fail the speed check in a real run, and
+# unchanged code must pass (tests/gate/gate_selfcheck.cpp; wall-clock, so not in ctest).
+selfcheck=${BUILD_DIR:-build}/bin/gate_selfcheck
+if [[ -x "$selfcheck" ]]; then
+  "$selfcheck" || { echo "gate: the gate's self-check failed (see above)" >&2; exit 1; }
+fi

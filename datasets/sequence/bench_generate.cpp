@@ -12,6 +12,10 @@ std::string posture_file(const char* name) {
   return std::string(BATHBENCH_SOURCE_DIR) + "/scenarios/postures/" + name + ".json";
 }
 
+std::string session_file(const char* name) {
+  return std::string(BATHBENCH_SOURCE_DIR) + "/scenarios/sessions/" + name + ".json";
+}
+
 // One whole frame: pose the body, rasterize body and scene, apply the D455 noise.
 void BM_GenerateFrame(benchmark::State& state, const char* posture, const char* subject) {
   const auto seq = bathbench::make_synthetic_sequence(posture_file(posture),
@@ -61,8 +65,34 @@ void BM_DepthNoise(benchmark::State& state) {
   }
 }
 
+// A session's frames, streamed in order from a far point of a minute (the generator holds one
+// posed mesh whatever the length), and the posture with its drift alone.
+void BM_SessionFrame(benchmark::State& state) {
+  const auto seq = bathbench::make_synthetic_sequence(session_file("bathing_60s"));
+  const int n = seq->info().frame_count;
+  int i = n / 2;
+  for (auto _ : state) {
+    bathbench::PointTable cloud = seq->frame(i);
+    benchmark::DoNotOptimize(cloud.xyz.data());
+    i = i + 1 < n ? i + 1 : n / 2;
+  }
+  state.counters["frames"] = n;
+}
+
+void BM_SessionPosture(benchmark::State& state) {
+  const bathbench::Scenario s = bathbench::load_scenario(session_file("bathing_60s"));
+  double t = 30.0;
+  for (auto _ : state) {
+    bathbench::Posture p = bathbench::posture_at(s, t);
+    benchmark::DoNotOptimize(p.flexion_deg);
+    t += 1.0 / 30.0;
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_SessionPosture)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SessionFrame)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PoseMesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rasterize)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepthNoise)->Unit(benchmark::kMillisecond);

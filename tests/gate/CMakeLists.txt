@@ -9,7 +9,10 @@ if(TARGET bathbench)
   target_include_directories(test_gate_cli PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(test_gate_cli bathbench)
 endif()
+# The gate's own check on real runs (a slowed backend must fail the speed check): it judges
+# wall-clock times, so scripts/gate.sh runs it, not ctest.
 if(TARGET bathbench_gate AND TARGET bathbench_harness AND TARGET bathbench_registration)
-  bathbench_test(test_gate_slowed SOURCES test_slowed_backend.cpp LIBS bathbench_harness)
-  target_include_directories(test_gate_slowed PRIVATE ${PROJECT_SOURCE_DIR})
+  add_executable(gate_selfcheck gate_selfcheck.cpp)
+  target_link_libraries(gate_selfcheck PRIVATE bathbench_harness bathbench_warnings)
+  target_include_directories(gate_selfcheck PRIVATE ${PROJECT_SOURCE_DIR})
 endif()

@@ -109,9 +109,16 @@ TEST(Run, PairAndTrackRecordsCarryEveryField) {
     EXPECT_LT(run.at("floor_rmse_mm").get<double>(), 0.01);
     EXPECT_LT(run.at("rmse_mm").get<double>(), 2.0);
     EXPECT_LT(run.at("nn_rmse_mm").get<double>(), 3.0);
-    double stages = 0.0;
-    for (const auto& item : run.at("stages_s").items()) stages += item.value().get<double>();
-    EXPECT_NEAR(stages, run.at("runtime_s").get<double>(), 1e-9);  // stages add up
+    // The named stages are measured inside align() and never exceed the whole call; other_s
+    // is what is left (by definition), so only the named ones are checked.
+    double named = 0.0;
+    for (const auto& item : run.at("stages_s").items()) {
+      if (item.key() == "other_s") continue;
+      EXPECT_GE(item.value().get<double>(), 0.0) << item.key();
+      named += item.value().get<double>();
+    }
+    EXPECT_GT(run.at("stages_s").at("fine_s").get<double>(), 0.0);  // icp's one stage ran
+    EXPECT_LE(named, run.at("runtime_s").get<double>());
     const json& T = run.at("T_target_source");
     EXPECT_EQ(T[12], 0.0);  // row-major: the last row is 0 0 0 1
     EXPECT_EQ(T[15], 1.0);

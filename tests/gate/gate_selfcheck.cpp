@@ -1,9 +1,12 @@
-// The gate on real runs: a test-only backend that does icp's work 20 times over (a slowed
-// variant, as a regression in a user's code would be) fails the speed check against the icp
-// reference timed in the same run, while its accuracy rows stay unchanged; the unchanged
-// variant passes. Timings are real, so the slow-down is large (20x) against the default
-// tolerance (4x: speed_rel 3.0, set from the measured noise in bench/gate/README.md).
-#include <gtest/gtest.h>
+// The gate's own check on real runs (scripts/gate.sh runs it; not a ctest test, since it
+// judges wall-clock times): a backend that does icp's work 20 times over (a slowed variant, as a
+// regression in a user's code would be) must fail the speed check against the icp reference
+// timed in the same run, with its accuracy rows unchanged, and the unchanged variant must pass.
+// The slow-down is large (20x) against the default tolerance (4x: speed_rel 3.0, from the
+// measured noise in bench/gate/README.md). Exit 0 when the gate judged both right, 1 otherwise.
+// It registers its backend with register_backend(), as a user's own executable would.
+#include <cstdio>
+#include <iostream>
 
 #include "algorithms/registration/registry.hpp"
 #include "bench/gate/compare.hpp"
@@ -66,29 +69,51 @@ const gate::MetricRow& row(const gate::Comparison& c, const std::string& variant
   throw std::runtime_error("no row " + variant + " " + metric);
 }
 
-TEST(GateOnRealRuns, SlowedVariantFailsTheSpeedCheckOnly) {
+// Prints a failed expectation; returns whether it held.
+bool expect(bool held, const std::string& what) {
+  if (!held) std::cerr << "gate_selfcheck: FAILED: " << what << "\n";
+  return held;
+}
+
+int run_selfcheck() {
   register_backend({"icp_slowed_for_test", [] { return std::make_unique<SlowedIcp>(); }});
   const json baseline = run_with_candidate("icp");
   const json current = run_with_candidate("icp_slowed_for_test");
   gate::check_results(baseline, "baseline.json");
   gate::check_results(current, "current.json");
-  EXPECT_TRUE(current.at("meta").at("calibration").at("median_s").is_number());
+  bool ok = expect(current.at("meta").at("calibration").at("median_s").is_number(),
+                   "the run times the calibration workload");
 
   const gate::Comparison c =
       gate::compare_results(baseline, current, gate::Tolerances{}, "baseline.json", "current.json");
   const gate::MetricRow& speed = row(c, "candidate", "speed_ratio");
-  EXPECT_EQ(speed.verdict, gate::Verdict::kRegressed) << speed.note;
-  ASSERT_TRUE(speed.baseline && speed.current);
-  EXPECT_GT(*speed.current / *speed.baseline, 1.0 + gate::Tolerances{}.speed_rel);
+  ok &= expect(speed.verdict == gate::Verdict::kRegressed,
+               "the slowed variant's speed ratio regresses (" + speed.note + ")");
+  if (speed.baseline && speed.current) {
+    std::printf("gate_selfcheck: slowed %dx: speed ratio %.3g -> %.3g (limit x%.2f)\n", kSlowdown,
+                *speed.baseline, *speed.current, 1.0 + gate::Tolerances{}.speed_rel);
+  }
   // The same registrations: accuracy unchanged, so the speed row is the only regression.
-  EXPECT_EQ(row(c, "candidate", "rmse_mm").verdict, gate::Verdict::kPass);
-  EXPECT_EQ(c.regressions(), 1);
+  ok &= expect(row(c, "candidate", "rmse_mm").verdict == gate::Verdict::kPass,
+               "the slowed variant's RMSE passes");
+  ok &= expect(c.regressions() == 1, "exactly one regression (the speed row)");
 
   // Unchanged code passes: the baseline against a second run of itself.
   const gate::Comparison same = gate::compare_results(baseline, run_with_candidate("icp"),
                                                       gate::Tolerances{}, "a.json", "b.json");
-  EXPECT_EQ(same.regressions(), 0);
+  ok &= expect(same.regressions() == 0, "a second run of unchanged code passes");
+  std::printf("gate_selfcheck: %s\n", ok ? "pass" : "FAIL");
+  return ok ? 0 : 1;
 }
 
 }  // namespace
 }  // namespace bathbench
+
+int main() {
+  try {
+    return bathbench::run_selfcheck();
+  } catch (const std::exception& e) {
+    std::cerr << "gate_selfcheck: " << e.what() << "\n";
+    return 2;
+  }
+}
