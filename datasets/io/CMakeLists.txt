@@ -1,6 +1,7 @@
 # bathbench_io: PCD and PLY files and atomic writes, Eigen only.
 add_library(bathbench_io
   atomic_file.cpp
+  untrusted_input.cpp
   cloud_io.cpp
   field_codec.cpp
   lzf.cpp

@@ -1,5 +1,7 @@
 #include "datasets/io/field_codec.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -13,13 +15,15 @@ void fail(const std::string& path, const std::string& what) {
 }
 
 std::string quoted(std::string_view s) {
-  std::string out = "'";
-  for (std::size_t i = 0; i < s.size() && i < 40; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    out.push_back(c >= 32 && c < 127 ? static_cast<char>(c) : '?');
-  }
-  if (s.size() > 40) out += "...";
-  return out + "'";
+  // A file may be anything (a path in a sequence folder once named /etc/passwd), so a message
+  // shows a token only when it looks like a header word or number: short, [A-Za-z0-9_.+-].
+  constexpr std::size_t kShown = 16;
+  const bool word = !s.empty() && s.size() <= kShown && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.' || c == '+' ||
+           c == '-';
+  });
+  if (word) return "'" + std::string(s) + "'";
+  return "(" + std::to_string(s.size()) + " bytes, not shown)";
 }
 
 std::vector<std::string_view> split_ws(std::string_view line) {

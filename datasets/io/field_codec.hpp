@@ -16,7 +16,8 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
 
 [[noreturn]] void fail(const std::string& path, const std::string& what);
 
-/// Up to 40 characters of s with non-printable bytes as '?', quoted, for error messages.
+/// s quoted for an error message when it is a short header word or number ([A-Za-z0-9_.+-],
+/// at most 16 characters); otherwise only its length, so file content is never echoed.
 std::string quoted(std::string_view s);
 
 std::vector<std::string_view> split_ws(std::string_view line);

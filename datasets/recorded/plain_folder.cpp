@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "datasets/io/cloud_io.hpp"
+#include "datasets/io/untrusted_input.hpp"
 #include "datasets/recorded/recorded.hpp"
 
 namespace bathbench {
@@ -29,13 +30,16 @@ class PlainFolder final : public SequenceSource {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a folder");
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-      if (!e.is_regular_file()) continue;
       const std::string ext = lower_extension(e.path());
       if (ext != ".pcd" && ext != ".ply") continue;
+      if (e.is_directory()) continue;  // a folder named x.pcd is not a frame
+      // A frame that is a FIFO, a device or a symlink out of the folder is an error, not
+      // skipped: the folder is data from elsewhere (issue 16).
+      const std::string path = confined_file(dir, e.path().filename().string(), dir);
       if (e.path().stem() == "background") {
-        background_ = e.path().string();
+        background_ = path;
       } else {
-        frames_.push_back(e.path().string());
+        frames_.push_back(path);
       }
     }
     if (frames_.empty()) throw std::runtime_error(dir + ": no .pcd or .ply frames");

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "datasets/io/atomic_file.hpp"
+#include "datasets/io/untrusted_input.hpp"
 #include "datasets/recorded/png16.hpp"
 #include "datasets/recorded/recorded.hpp"
 
@@ -34,18 +35,19 @@ double positive_number(const std::string& path, const nlohmann::json& j, const c
 }
 
 TumIntrinsics read_intrinsics(const std::string& path) {
+  const std::string text = read_file(path);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON: " + e.what());
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(not_json_message(path, text, e.byte));
   }
   if (!j.is_object()) throw std::runtime_error(path + ": expected a JSON object");
   static const char* const known[] = {"width", "height", "fx",          "fy",
                                       "cx",    "cy",     "depth_scale", "model"};
   for (const auto& item : j.items()) {
     if (std::find(std::begin(known), std::end(known), item.key()) == std::end(known)) {
-      throw std::runtime_error(path + ": unknown key '" + item.key() + "'");
+      throw std::runtime_error(path + ": unknown key " + shown_entry(item.key()));
     }
   }
   TumIntrinsics t;
@@ -80,11 +82,11 @@ class TumDepth final : public SequenceSource {
   explicit TumDepth(const std::string& dir) : dir_(dir) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a folder");
-    const TumIntrinsics intr = read_intrinsics((fs::path(dir) / "intrinsics.json").string());
+    const TumIntrinsics intr = read_intrinsics(confined_file(dir, "intrinsics.json", dir));
     depth_scale_ = intr.depth_scale;
     info_.camera = intr.camera;
 
-    const std::string list = (fs::path(dir) / "depth.txt").string();
+    const std::string list = confined_file(dir, "depth.txt", dir);
     std::istringstream lines(read_file(list));
     std::string line;
     int line_no = 0;
@@ -100,8 +102,8 @@ class TumDepth final : public SequenceSource {
         t = std::stod(stamp, &used);
         if (used != stamp.size() || !std::isfinite(t)) throw std::invalid_argument(stamp);
       } catch (const std::exception&) {
-        throw std::runtime_error(list + ": line " + std::to_string(line_no) + ": timestamp '" +
-                                 stamp + "' is not a number");
+        throw std::runtime_error(list + ": line " + std::to_string(line_no) +
+                                 ": the timestamp is not a number");
       }
       if (!(in >> file) || (in >> extra)) {
         throw std::runtime_error(list + ": line " + std::to_string(line_no) +
@@ -112,7 +114,7 @@ class TumDepth final : public SequenceSource {
                                  ": timestamps go backwards");
       }
       stamps.push_back(t);
-      files_.push_back((fs::path(dir) / file).string());
+      files_.push_back(confined_file(dir, file, list + ": line " + std::to_string(line_no)));
     }
     if (files_.empty()) throw std::runtime_error(list + ": no frames listed");
 

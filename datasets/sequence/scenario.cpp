@@ -6,6 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "datasets/io/atomic_file.hpp"
+#include "datasets/io/untrusted_input.hpp"
+
 namespace bathbench {
 namespace {
 
@@ -108,7 +111,7 @@ void merge(json& base, const json& patch, const std::string& prefix, const std::
     if (!base.contains(it.key())) fail(origin, key, "unknown key");
     json& slot = base[it.key()];
     if (!same_kind(slot, *it)) {
-      fail(origin, key, std::string("expected ") + type_name(slot) + ", got " + it->dump());
+      fail(origin, key, std::string("expected ") + type_name(slot) + ", got " + it->type_name());
     }
     if (slot.is_object()) {
       merge(slot, *it, key, origin);
@@ -190,10 +193,11 @@ struct Reader {
   std::string text(const std::string& key) const { return at(key).get<std::string>(); }
   Eigen::Vector3d vec3(const std::string& key, double scale) const {
     const json& j = at(key);
-    if (j.size() != 3) fail(origin, key, "expected 3 numbers, got " + j.dump());
+    if (j.size() != 3) fail(origin, key, "expected 3 numbers, got " + std::to_string(j.size()));
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) {
-      if (!j[i].is_number()) fail(origin, key, "expected 3 numbers, got " + j.dump());
+      if (!j[i].is_number())
+        fail(origin, key, std::string("expected 3 numbers, got a ") + j[i].type_name());
       v[i] = j[i].get<double>() * scale;
       if (!std::isfinite(v[i])) fail(origin, key, "not finite");
     }
@@ -323,8 +327,8 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin,
   json file;
   try {
     file = json::parse(json_text);
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(origin + ": not valid JSON: " + e.what());
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(not_json_message(origin, json_text, e.byte));
   }
   if (!file.is_object()) throw std::invalid_argument(origin + ": expected a JSON object");
   for (const char* required : {"format", "name", "posture"}) {
@@ -342,11 +346,13 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin,
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path + ": cannot open scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path, overrides);
+  std::string text;
+  try {
+    text = read_file(path);  // refuses a FIFO or directory without blocking
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(std::string(e.what()) + " (scenario file)");
+  }
+  return parse_scenario(text, path, overrides);
 }
 
 double motion_progress(const Scenario& scenario, double t_s) {

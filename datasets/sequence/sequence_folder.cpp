@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "datasets/io/atomic_file.hpp"
+#include "datasets/io/untrusted_input.hpp"
 
 namespace bathbench {
 namespace {
@@ -89,10 +90,9 @@ class FolderSequence final : public SequenceSource {
 
  private:
   void check_index(int index) const;
-  fs::path dir_;
   std::string manifest_path_;
   SequenceInfo info_;
-  std::vector<std::string> clouds_, meshes_;
+  std::vector<std::string> clouds_, meshes_;  ///< checked by confined_file(); "" for no mesh
   std::string background_;
 };
 
@@ -108,24 +108,27 @@ const json& field(const json& j, const char* key, const std::string& file,
 
 double number(const json& j, const char* key, const std::string& file, const std::string& where) {
   const json& v = field(j, key, file, where);
-  if (!v.is_number()) bad(file, where + key, "expected a number, got " + v.dump());
+  if (!v.is_number())
+    bad(file, where + key, std::string("expected a number, got ") + v.type_name());
   return v.get<double>();
 }
 
 std::string text(const json& j, const char* key, const std::string& file,
                  const std::string& where) {
   const json& v = field(j, key, file, where);
-  if (!v.is_string()) bad(file, where + key, "expected a string, got " + v.dump());
+  if (!v.is_string())
+    bad(file, where + key, std::string("expected a string, got ") + v.type_name());
   return v.get<std::string>();
 }
 
-FolderSequence::FolderSequence(const std::string& dir) : dir_(dir) {
-  manifest_path_ = (dir_ / "sequence.json").string();
+FolderSequence::FolderSequence(const std::string& dir) {
+  manifest_path_ = confined_file(dir, "sequence.json", dir);
+  const std::string manifest_text = read_file(manifest_path_);
   json j;
   try {
-    j = json::parse(read_file(manifest_path_));
-  } catch (const json::exception& e) {
-    throw std::runtime_error(manifest_path_ + ": not valid JSON: " + e.what());
+    j = json::parse(manifest_text);
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error(not_json_message(manifest_path_, manifest_text, e.byte));
   }
   const std::string& f = manifest_path_;
   const std::string format = text(j, "format", f, "");
@@ -171,22 +174,21 @@ FolderSequence::FolderSequence(const std::string& dir) : dir_(dir) {
     const double index = number(frames[i], "index", f, where);
     if (index != static_cast<double>(i)) bad(f, where + "index", "expected " + std::to_string(i));
     info_.frame_times_s.push_back(number(frames[i], "t", f, where));
-    clouds_.push_back(text(frames[i], "cloud", f, where));
+    // Every path is confined to the folder now, before any frame is read (issue 16).
+    clouds_.push_back(
+        confined_file(dir, text(frames[i], "cloud", f, where), f + ": " + where + "cloud"));
     if (frames[i].contains("mesh")) {
-      meshes_.push_back(text(frames[i], "mesh", f, where));
+      meshes_.push_back(
+          confined_file(dir, text(frames[i], "mesh", f, where), f + ": " + where + "mesh"));
     } else {
       all_meshes = false;
       meshes_.emplace_back();
     }
-    if (!fs::exists(dir_ / clouds_.back()))
-      bad(f, where + "cloud", "no file " + (dir_ / clouds_.back()).string());
   }
   info_.frame_count = static_cast<int>(frames.size());
   info_.has_meshes = all_meshes;
   if (j.contains("background")) {
-    background_ = text(j, "background", f, "");
-    if (!fs::exists(dir_ / background_))
-      bad(f, "background", "no file " + (dir_ / background_).string());
+    background_ = confined_file(dir, text(j, "background", f, ""), f + ": background");
   }
   info_.has_background = !background_.empty();
   if (j.contains("generator")) {
@@ -207,7 +209,7 @@ void FolderSequence::check_index(int index) const {
 
 PointTable FolderSequence::frame(int index) const {
   check_index(index);
-  const std::string path = (dir_ / clouds_[static_cast<std::size_t>(index)]).string();
+  const std::string& path = clouds_[static_cast<std::size_t>(index)];
   PointTable cloud = read_pcd(path);
   if (cloud.width != static_cast<uint32_t>(info_.camera.width) ||
       cloud.height != static_cast<uint32_t>(info_.camera.height)) {
@@ -224,12 +226,12 @@ Mesh FolderSequence::mesh(int index) const {
   const std::string& name = meshes_[static_cast<std::size_t>(index)];
   if (name.empty())
     throw std::runtime_error(manifest_path_ + ": frame " + std::to_string(index) + " has no mesh");
-  return read_ply_mesh((dir_ / name).string());
+  return read_ply_mesh(name);
 }
 
 std::optional<PointTable> FolderSequence::background() const {
   if (background_.empty()) return std::nullopt;
-  return read_pcd((dir_ / background_).string());
+  return read_pcd(background_);
 }
 
 }  // namespace
@@ -241,7 +243,7 @@ std::string mesh_file_name(int index) {
   return numbered("meshes", index, "ply");
 }
 
-void write_sequence(const SequenceSource& source, const std::string& dir,
+bool write_sequence(const SequenceSource& source, const std::string& dir,
                     const SequenceWriteOptions& options) {
   const SequenceInfo& info = source.info();
   fs::path target = fs::path(dir).lexically_normal();
@@ -258,6 +260,10 @@ void write_sequence(const SequenceSource& source, const std::string& dir,
   }
   const std::string suffix = "." + std::to_string(static_cast<long>(::getpid()));
   const fs::path tmp = target.string() + ".tmp" + suffix;
+  const std::string parent = target.parent_path().string();
+  for (const char* kind : {".tmp.", ".old."}) {
+    remove_stale_temporaries(parent, target.filename().string() + kind);
+  }
   remove_quietly(tmp);
   const bool meshes = options.meshes && info.has_meshes;
   std::optional<PointTable> background;
@@ -265,6 +271,10 @@ void write_sequence(const SequenceSource& source, const std::string& dir,
     fs::create_directories(tmp / "frames");
     if (meshes) fs::create_directories(tmp / "meshes");
     for (int i = 0; i < info.frame_count; ++i) {
+      if (options.stop_requested()) {
+        remove_quietly(tmp);
+        return false;
+      }
       write_pcd((tmp / frame_file_name(i)).string(), source.frame(i), options.encoding);
       if (meshes) write_ply_mesh((tmp / mesh_file_name(i)).string(), source.mesh(i));
     }
@@ -280,6 +290,7 @@ void write_sequence(const SequenceSource& source, const std::string& dir,
     remove_quietly(tmp);
     throw;
   }
+  return true;
 }
 
 std::unique_ptr<SequenceSource> open_sequence_folder(const std::string& dir) {

@@ -1,6 +1,8 @@
 // The recorded-data readers on tiny generated folders: plain PCD/PLY frames and TUM depth.
 #include <gtest/gtest.h>
 #include <png.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -8,6 +10,7 @@
 #include <stdexcept>
 
 #include "datasets/io/cloud_io.hpp"
+#include "datasets/io/untrusted_input.hpp"
 #include "datasets/recorded/png16.hpp"
 #include "datasets/recorded/recorded.hpp"
 #include "tests/io/test_support.hpp"
@@ -248,7 +251,7 @@ TEST(TumDepth, Errors) {
   write_text(dir / "intrinsics.json", "{ width: 6");
   expect_error("not valid JSON");
   fs::remove(dir / "intrinsics.json");
-  expect_error("intrinsics.json: cannot open");
+  expect_error("'intrinsics.json' does not exist");
 
   write_text(dir / "intrinsics.json", kIntrinsics);
   write_text(dir / "depth.txt", "# nothing\n");
@@ -256,7 +259,7 @@ TEST(TumDepth, Errors) {
   write_text(dir / "depth.txt", "1.0 depth/a.png extra\n");
   expect_error("line 1: expected 'timestamp filename'");
   write_text(dir / "depth.txt", "one depth/a.png\n");
-  expect_error("timestamp 'one' is not a number");
+  expect_error("depth.txt: line 1: the timestamp is not a number");
 
   // A frame whose size differs from the intrinsics fails when it is read, naming the file.
   write_text(dir / "depth.txt", "1.0 depth/small.png\n");
@@ -265,6 +268,105 @@ TEST(TumDepth, Errors) {
   const std::string e = error_of([&] { seq->frame(0); });
   EXPECT_NE(e.find("small.png: image is 3 x 2, intrinsics.json says 6 x 4"), std::string::npos)
       << e;
+}
+
+// ---- confinement (issue 16): a recorded folder is data from elsewhere ----
+
+// A file in `base` (outside the folders read), with content a message must never show.
+fs::path secret_file(const fs::path& base) {
+  const fs::path p = base / "secret.txt";
+  write_text(p, "root:x:0:0:root:/root:/bin/bash\n");
+  return p;
+}
+
+TEST(Confinement, EveryWayOutIsRefusedBeforeOpen) {
+  ::alarm(20);  // a hang in open() (the FIFO) ends the test instead of stalling ctest
+  const fs::path base = scratch_dir(), dir = base / "folder";
+  fs::create_directories(dir / "sub");
+  write_text(dir / "sub" / "ok.pcd", "x");
+  fs::create_symlink(secret_file(base), dir / "out.pcd");
+  fs::create_symlink("sub/ok.pcd", dir / "in.pcd");
+  ASSERT_EQ(::mkfifo((dir / "fifo.pcd").c_str(), 0600), 0);
+  const std::string where = "M.json: frames[2].cloud";
+  const std::pair<std::string, std::string> refused[] = {
+      {"", "is empty"},
+      {"/etc/passwd", "is absolute"},
+      {"../../../../etc/passwd", "'..' component"},
+      {"sub/../../x.pcd", "'..' component"},
+      {"out.pcd", "leads outside the folder"},
+      {"fifo.pcd", "is a FIFO"},
+      {"sub", "is a directory"},
+      {"none.pcd", "does not exist"},
+  };
+  for (const auto& [entry, why] : refused) {
+    const std::string e =
+        error_of([&, entry = entry] { confined_file(dir.string(), entry, where); });
+    EXPECT_EQ(e.rfind(where + ": '" + entry + "' ", 0), 0u) << e;
+    EXPECT_NE(e.find(why), std::string::npos) << "expected '" << why << "', got: " << e;
+    EXPECT_EQ(e.find("root:x"), std::string::npos) << e;
+  }
+  EXPECT_EQ(confined_file(dir.string(), "sub/ok.pcd", where), (dir / "sub" / "ok.pcd").string());
+  EXPECT_EQ(confined_file(dir.string(), "in.pcd", where), (dir / "in.pcd").string());
+  ::alarm(0);
+}
+
+TEST(Confinement, TumListAndPlainFolderAreConfined) {
+  ::alarm(20);
+  const fs::path tum = make_tum_folder();
+  const std::string list = (tum / "depth.txt").string();
+  const std::pair<std::string, std::string> refused[] = {
+      {"../secret.png", "'..' component"}, {secret_file(tum).string(), "is absolute"}};
+  for (const auto& [name, why] : refused) {
+    write_text(tum / "depth.txt", "1.0 " + name + "\n");
+    const std::string e = error_of([&, name = name] { open_tum_depth(tum.string()); });
+    EXPECT_EQ(e.rfind(list + ": line 1: '", 0), 0u) << e;
+    EXPECT_NE(e.find(why), std::string::npos) << e;
+  }
+  ASSERT_EQ(::mkfifo((tum / "depth" / "f.png").c_str(), 0600), 0);
+  write_text(tum / "depth.txt", "1.0 depth/f.png\n");
+  EXPECT_NE(error_of([&] { open_tum_depth(tum.string()); }).find("is a FIFO"), std::string::npos);
+
+  const fs::path plain = tum / "plain";  // the secret is outside it
+  fs::create_directories(plain);
+  write_pcd((plain / "a.pcd").string(), make_cloud(3, 1, false));
+  fs::create_symlink(secret_file(tum), plain / "b.pcd");
+  std::string e = error_of([&] { open_plain_folder(plain.string()); });
+  EXPECT_NE(e.find("'b.pcd' is a symlink that leads outside the folder"), std::string::npos) << e;
+  fs::remove(plain / "b.pcd");
+  ASSERT_EQ(::mkfifo((plain / "c.pcd").c_str(), 0600), 0);
+  e = error_of([&] { open_plain_folder(plain.string()); });
+  EXPECT_NE(e.find("'c.pcd' is a FIFO"), std::string::npos) << e;
+  ::alarm(0);
+}
+
+TEST(Confinement, ReadFileRefusesAFifoWithoutBlocking) {
+  ::alarm(20);
+  const fs::path fifo = scratch_dir() / "direct.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(error_of([&] { read_pcd(fifo.string()); }).find("not a regular file"),
+            std::string::npos);
+  ::alarm(0);
+}
+
+TEST(Confinement, ReaderMessagesNeverEchoTheFile) {
+  const fs::path secret = secret_file(scratch_dir());
+  fs::path pcd = secret;
+  pcd.replace_extension(".pcd");
+  fs::copy_file(secret, pcd, fs::copy_options::overwrite_existing);
+  const std::string e = error_of([&] { read_pcd(pcd.string()); });
+  EXPECT_NE(e.find(pcd.string() + ": bad header line 1: unknown keyword"), std::string::npos) << e;
+  EXPECT_EQ(e.find("root"), std::string::npos) << e;
+  fs::path ply = pcd;
+  ply.replace_extension(".ply");
+  fs::copy_file(secret, ply, fs::copy_options::overwrite_existing);
+  EXPECT_EQ(error_of([&] { read_ply(ply.string()); }).find("root"), std::string::npos);
+  const fs::path tum = make_tum_folder();
+  write_text(tum / "intrinsics.json", "root:x:0:0:root:/root:/bin/bash\n");
+  const std::string j = error_of([&] { open_tum_depth(tum.string()); });
+  EXPECT_NE(j.find("intrinsics.json: not valid JSON (syntax error at line 1, column 1)"),
+            std::string::npos)
+      << j;
+  EXPECT_EQ(j.find("root"), std::string::npos) << j;
 }
 
 }  // namespace
