@@ -1,6 +1,5 @@
 // `bathbench align`: one registration of two point cloud files.
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,6 +9,7 @@
 #include "algorithms/registration/registry.hpp"
 #include "bench/cli/arg_parser.hpp"
 #include "bench/cli/cloud_convert.hpp"
+#include "datasets/io/atomic_file.hpp"
 #include "datasets/io/cloud_io.hpp"
 
 namespace bathbench::cli {
@@ -17,8 +17,7 @@ namespace {
 
 // 16 whitespace-separated numbers, row-major, a rigid transform.
 Eigen::Isometry3d read_transform(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the --init file");
+  std::istringstream in(read_file(path));  // refuses a FIFO or directory without blocking
   std::vector<double> values;
   std::string token;
   while (in >> token) {

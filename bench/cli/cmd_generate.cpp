@@ -1,9 +1,13 @@
 // `bathbench generate`: a synthetic posture sequence written as a bathbench.sequence/1 folder.
+// Exit 0 written, 2 bad input, 130 / 143 stopped by SIGINT / SIGTERM (nothing written: the
+// temporary folder is removed and --out keeps what it had).
 #include <chrono>
 #include <iostream>
 #include <stdexcept>
 
 #include "bench/cli/arg_parser.hpp"
+#include "bench/harness/out_dir.hpp"
+#include "bench/harness/progress.hpp"
 #include "datasets/sequence/sequence_folder.hpp"
 #include "datasets/sequence/synthetic_sequence.hpp"
 
@@ -34,10 +38,16 @@ int cmd_generate(const Args& args) {
                                 encoding + "'");
   }
   options.meshes = !parser.has("no-meshes");
+  const std::string out = *parser.get("out");
+  harness::check_out_dir(out, "generate");
+  harness::InterruptGuard interrupt;
+  options.stop_requested = [] { return harness::InterruptGuard::requested(); };
   const auto start = std::chrono::steady_clock::now();
   const auto sequence = make_synthetic_sequence(*parser.get("scenario"), parser.all("set"));
-  const std::string out = *parser.get("out");
-  write_sequence(*sequence, out, options);
+  if (!write_sequence(*sequence, out, options)) {
+    std::cerr << "generate: stopped; nothing written to " << out << "\n";
+    return harness::InterruptGuard::exit_code();
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const SequenceInfo& info = sequence->info();

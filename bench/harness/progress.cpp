@@ -9,12 +9,13 @@
 namespace bathbench::harness {
 namespace {
 
-volatile std::sig_atomic_t g_interrupted = 0;
+volatile std::sig_atomic_t g_signal = 0;  // the first SIGINT or SIGTERM, 0 for none
 
-extern "C" void on_sigint(int) {
-  g_interrupted = 1;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
-  const char message[] = "\ninterrupted: stopping after the current run (Ctrl-C again to kill)\n";
+extern "C" void on_stop_signal(int signal_number) {
+  g_signal = signal_number;
+  std::signal(SIGINT, SIG_DFL);  // a second signal ends the process at once
+  std::signal(SIGTERM, SIG_DFL);
+  const char message[] = "\ninterrupted: stopping after the current step (again to kill)\n";
   [[maybe_unused]] const auto written = ::write(STDERR_FILENO, message, sizeof(message) - 1);
 }
 
@@ -77,16 +78,22 @@ void Progress::finish(const std::string& message) {
 }
 
 InterruptGuard::InterruptGuard() {
-  g_interrupted = 0;
-  std::signal(SIGINT, on_sigint);
+  g_signal = 0;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
 }
 
 InterruptGuard::~InterruptGuard() {
   std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 bool InterruptGuard::requested() {
-  return g_interrupted != 0;
+  return g_signal != 0;
+}
+
+int InterruptGuard::exit_code() {
+  return g_signal != 0 ? 128 + g_signal : 0;
 }
 
 }  // namespace bathbench::harness

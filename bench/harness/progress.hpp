@@ -1,6 +1,6 @@
 #pragma once
-// The progress line on stderr (what runs, how far, elapsed, remaining) and the Ctrl-C flag that
-// lets a run stop cleanly between two registrations.
+// The progress line on stderr (what runs, how far, elapsed, remaining) and the SIGINT/SIGTERM
+// flag that lets a run stop cleanly between two registrations.
 #include <chrono>
 #include <string>
 
@@ -25,8 +25,9 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// While alive, the first SIGINT only sets a flag (the runner stops between runs); a second
-/// one ends the process as usual.
+/// While alive, the first SIGINT or SIGTERM (what Slurm and CI time limits send) only sets a
+/// flag: the command stops at its next check, writes what finished and exits with exit_code().
+/// A second signal ends the process as usual.
 class InterruptGuard {
  public:
   InterruptGuard();
@@ -34,6 +35,7 @@ class InterruptGuard {
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
   static bool requested();
+  static int exit_code();  ///< 128 + the signal, the shell's convention: 130 SIGINT, 143 SIGTERM
 };
 
 std::string format_duration(double seconds);  ///< "1:05", "1:02:03"

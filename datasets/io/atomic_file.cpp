@@ -1,6 +1,7 @@
 #include "datasets/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -8,7 +9,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 namespace bathbench {
 namespace {
@@ -22,6 +25,11 @@ std::string errno_text(int err) {
 std::string temporary_name(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+}
+
+// Whether the process `pid` is gone (kill(pid, 0) fails with ESRCH).
+bool process_gone(long pid) {
+  return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
 }  // namespace
@@ -52,7 +60,9 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
 }
 
 std::string read_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: open() on a FIFO without a writer returns at once (then fstat refuses it)
+  // instead of waiting forever; for regular files it changes nothing.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw std::runtime_error(path + ": cannot open: " + errno_text(errno));
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
@@ -75,6 +85,29 @@ std::string read_file(const std::string& path) {
   ::close(fd);
   bytes.resize(done);
   return bytes;
+}
+
+int remove_stale_temporaries(const std::string& folder, const std::string& prefix) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> stale;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder.empty() ? "." : folder, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    std::size_t n = rest.find_first_not_of("0123456789");
+    if (n == std::string::npos) n = rest.size();
+    if (n == 0 || n > 9 || (n < rest.size() && rest[n] != '.')) continue;
+    if (process_gone(std::stol(rest.substr(0, n)))) stale.push_back(it->path());
+  }
+  int removed = 0;
+  for (const fs::path& p : stale) {
+    std::error_code remove_ec;
+    fs::remove_all(p, remove_ec);
+    if (!remove_ec) ++removed;
+  }
+  return removed;
 }
 
 }  // namespace bathbench

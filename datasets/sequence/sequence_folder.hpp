@@ -1,6 +1,7 @@
 #pragma once
 // The recorded-sequence folder format bathbench.sequence/1 (DESIGN.md; datasets/FORMAT.md):
 // sequence.json, frames/NNNNNN.pcd, meshes/NNNNNN.ply, background.pcd.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -15,12 +16,16 @@ struct SequenceWriteOptions {
   PcdEncoding encoding = PcdEncoding::kBinaryCompressed;
   bool meshes = true;      ///< write meshes/ when the source has them
   bool background = true;  ///< write background.pcd when the source has one
+  /// Asked before each frame (a SIGINT/SIGTERM flag): true stops the write.
+  std::function<bool()> stop_requested = [] { return false; };
 };
 
 /// Writes every frame of `source` into `dir`. The folder is built under a temporary sibling
-/// name and renamed at the end, so a failure leaves nothing half-written. An existing `dir` is
-/// replaced only if it is empty or holds a sequence.json; otherwise this throws.
-void write_sequence(const SequenceSource& source, const std::string& dir,
+/// name (DIR.tmp.PID) and renamed at the end, so a failure leaves nothing half-written; the
+/// temporaries of writers that were killed (dead PIDs) are removed first. An existing `dir` is
+/// replaced only if it is empty or holds a sequence.json; otherwise this throws. Returns false,
+/// with the temporary removed and `dir` untouched, when options.stop_requested() said stop.
+bool write_sequence(const SequenceSource& source, const std::string& dir,
                     const SequenceWriteOptions& options = {});
 
 /// A SequenceSource over a folder; the manifest is validated now (std::runtime_error naming

@@ -1,5 +1,8 @@
 // The bathbench.sequence/1 folder: round trip, byte-identical output, failures leave nothing.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -147,6 +150,126 @@ TEST(SequenceFolder, BadManifestsNameTheFileAndTheField) {
   write_file_atomically(manifest_path, "{ nope");
   EXPECT_NE(open_error(dir).find(manifest_path), std::string::npos);
   EXPECT_NE(open_error(dir / "missing").find("sequence.json"), std::string::npos);
+}
+
+// Issue 16: every path sequence.json names stays inside the folder, is a regular file, and is
+// checked when the folder is opened (so `inspect` never blocks in open() on a FIFO).
+TEST(SequenceFolder, PathsInTheManifestAreConfinedToTheFolder) {
+  ::alarm(30);  // a hang in open() ends the test instead of stalling ctest
+  const auto seq = test::ellipsoid_sequence(rigid_path(), {"frames=2"});
+  const fs::path root = test::scratch_dir("confined");
+  const fs::path dir = root / "seq";
+  write_sequence(*seq, dir.string());
+  write_file_atomically((root / "secret.txt").string(), "root:x:0:0:root:/root:/bin/bash\n");
+  fs::create_symlink(root / "secret.txt", dir / "frames" / "out.pcd");
+  fs::create_symlink("000000.pcd", dir / "frames" / "alias.pcd");  // inside: allowed
+  ASSERT_EQ(::mkfifo((dir / "frames" / "fifo.pcd").c_str(), 0600), 0);
+  const std::string manifest_path = (dir / "sequence.json").string();
+  const std::string original = test::file_bytes(manifest_path);
+  const nlohmann::json good = nlohmann::json::parse(original);
+  struct Case {
+    const char* field;
+    std::string value;
+    const char* why;
+  };
+  const Case cases[] = {
+      {"cloud", "../../../../etc/passwd", "'..' component"},
+      {"cloud", "/etc/passwd", "is absolute"},
+      {"cloud", (root / "secret.txt").string(), "is absolute"},
+      {"cloud", "frames/out.pcd", "leads outside the folder"},
+      {"cloud", "frames/fifo.pcd", "is a FIFO"},
+      {"cloud", "frames", "is a directory"},
+      {"cloud", "/dev/zero", "is absolute"},
+      {"mesh", "../secret.txt", "'..' component"},
+      {"background", "frames/out.pcd", "leads outside the folder"},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json j = good;
+    const std::string field =
+        std::string(c.field) == "background" ? "background" : "frames[1]." + std::string(c.field);
+    if (field == "background") {
+      j["background"] = c.value;
+    } else {
+      j["frames"][1][c.field] = c.value;
+    }
+    write_file_atomically(manifest_path, j.dump());
+    const std::string msg = open_error(dir);
+    EXPECT_EQ(msg.rfind(manifest_path + ": " + field + ": '", 0), 0u) << msg;
+    EXPECT_NE(msg.find(c.why), std::string::npos) << c.why << " / " << msg;
+    EXPECT_EQ(msg.find("root:"), std::string::npos) << msg;
+  }
+  nlohmann::json j = good;
+  j["frames"][1]["cloud"] = "frames/alias.pcd";
+  write_file_atomically(manifest_path, j.dump());
+  EXPECT_EQ(open_sequence_folder(dir.string())->frame(1).size(), seq->frame(0).size());
+
+  // sequence.json itself: a symlink out of the folder is refused; a broken file is named by its
+  // position, never by what it holds.
+  fs::remove(manifest_path);
+  fs::create_symlink(root / "secret.txt", manifest_path);
+  EXPECT_NE(open_error(dir).find("'sequence.json' is a symlink that leads outside the folder"),
+            std::string::npos)
+      << open_error(dir);
+  fs::remove(manifest_path);
+  write_file_atomically(manifest_path, "{\n  \"format\": root:x:0:0\n}");
+  const std::string msg = open_error(dir);
+  EXPECT_NE(msg.find(manifest_path + ": not valid JSON (syntax error at line 2, column 13)"),
+            std::string::npos)
+      << msg;
+  EXPECT_EQ(msg.find("root"), std::string::npos) << msg;
+  // A frame whose bytes are not a PCD: the reader names the file and the line, not the bytes.
+  write_file_atomically(manifest_path, original);
+  fs::copy_file(root / "secret.txt", dir / "frames" / "000001.pcd",
+                fs::copy_options::overwrite_existing);
+  try {
+    open_sequence_folder(dir.string())->frame(1);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("000001.pcd: bad header line 1"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find("root"), std::string::npos) << e.what();
+  }
+  ::alarm(0);
+}
+
+// The id of a process that has exited (a child reaped at once).
+pid_t dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+TEST(SequenceFolder, StopLeavesNothingAndStaleTemporariesAreSwept) {
+  const auto seq = test::ellipsoid_sequence(rigid_path(), {"frames=3"});
+  const fs::path root = test::scratch_dir("stop");
+  write_sequence(*seq, (root / "seq").string());
+  const std::string manifest = test::file_bytes(root / "seq" / "sequence.json");
+  // Stopped after the first frame (a SIGTERM flag): the temporary is gone, the old folder kept.
+  SequenceWriteOptions options;
+  int asked = 0;
+  options.stop_requested = [&] { return ++asked > 1; };
+  EXPECT_FALSE(write_sequence(*seq, (root / "seq").string(), options));
+  EXPECT_EQ(asked, 2);
+  EXPECT_EQ(test::file_bytes(root / "seq" / "sequence.json"), manifest);
+  EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator()), 1);
+
+  // What a SIGKILLed writer left (its folder and a frame's own temporary) is swept by the next
+  // write; a live writer's temporary is not.
+  const std::string dead = std::to_string(dead_pid());
+  fs::create_directories(root / ("seq.tmp." + dead) / "frames");
+  write_file_atomically(
+      (root / ("seq.tmp." + dead) / "frames" / ("000000.pcd.tmp." + dead + ".0")).string(), "half");
+  fs::create_directories(root / ("seq.old." + dead));
+  const fs::path live = root / ("seq.tmp." + std::to_string(::getppid()));
+  fs::create_directories(live);
+  fs::create_directories(root / ("other.tmp." + dead));  // not this folder's
+  EXPECT_TRUE(write_sequence(*seq, (root / "seq").string()));
+  EXPECT_FALSE(fs::exists(root / ("seq.tmp." + dead)));
+  EXPECT_FALSE(fs::exists(root / ("seq.old." + dead)));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(root / ("other.tmp." + dead)));
 }
 
 }  // namespace
