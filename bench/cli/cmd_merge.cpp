@@ -7,18 +7,18 @@
 
 #include "bench/cli/arg_parser.hpp"
 #include "bench/harness/merge.hpp"
+#include "bench/harness/out_dir.hpp"
 #include "bench/harness/outputs.hpp"
 
 namespace bathbench::cli {
 namespace {
 
-// Copies PART_DIR/images/* into OUT/images/ (a file of the same name is replaced).
-int copy_part_images(const std::string& part_file, const std::string& out_dir) {
+// Copies PART_DIR/images/* into STAGING/images/ (a file of the same name is replaced).
+int copy_part_images(const std::string& part_file, const std::string& staging) {
   namespace fs = std::filesystem;
   const fs::path images = fs::path(part_file).parent_path() / "images";
   if (!fs::is_directory(images)) return 0;
-  const fs::path to = fs::path(out_dir) / "images";
-  if (fs::equivalent(fs::absolute(images).parent_path(), fs::absolute(out_dir))) return 0;
+  const fs::path to = fs::path(staging) / "images";
   fs::create_directories(to);
   int n = 0;
   for (const auto& e : fs::directory_iterator(images)) {
@@ -46,15 +46,18 @@ int cmd_merge(const Args& args) {
   parser.option("out", "output folder: results.json, tables, report", true);
   if (!parser.parse(options)) return 0;
   if (files.empty()) throw std::invalid_argument("merge: give at least one results.json");
+  const std::string out = *parser.get("out");
+  harness::check_out_dir(out, "merge", {"images"});
 
   std::vector<nlohmann::json> parts;
   for (const auto& file : files) parts.push_back(harness::read_results(file));
   const nlohmann::json merged = harness::merge_results(parts, files);
-  std::filesystem::create_directories(*parser.get("out"));
-  for (const auto& file : files) copy_part_images(file, *parser.get("out"));
-  harness::write_run_outputs(*parser.get("out"), merged);
+  harness::StagedOutput staged(out, harness::run_output_names());
+  for (const auto& file : files) copy_part_images(file, staged.path());
+  harness::write_run_outputs(staged.path(), merged);
+  staged.publish();
   std::cerr << "merged " << merged.at("runs").size() << " runs from " << files.size()
-            << " file(s) into " << *parser.get("out") << "/results.json"
+            << " file(s) into " << out << "/results.json"
             << (merged.at("meta").value("complete", false) ? "" : " (incomplete: shards missing)")
             << "\n";
   return 0;

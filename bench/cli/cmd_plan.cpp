@@ -4,7 +4,6 @@
 // Lengths in the files are millimetres, times seconds.
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -15,6 +14,7 @@
 #include "algorithms/pipeline/scene_pipeline.hpp"
 #include "algorithms/registration/registry.hpp"
 #include "bench/cli/arg_parser.hpp"
+#include "bench/harness/out_dir.hpp"
 #include "bench/harness/scene_figures.hpp"
 #include "datasets/io/atomic_file.hpp"
 #include "datasets/sequence/sequence_folder.hpp"
@@ -40,8 +40,7 @@ json row_major(const Eigen::Isometry3d& T) {
 }
 
 Eigen::Isometry3d read_transform(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the --robot file");
+  std::istringstream in(read_file(path));  // refuses a FIFO or directory without blocking
   std::vector<double> v;
   double x = 0.0;
   while (in >> x) v.push_back(x);
@@ -210,6 +209,8 @@ int cmd_plan(const Args& args) {
   parser.flag("no-images", "skip the Figure 5, 9 and 13 analogues under DIR/images/");
   if (!parser.parse(args)) return 0;
 
+  const std::filesystem::path out = *parser.get("out");
+  harness::check_out_dir(out.string(), "plan", {"images"});
   const bool has_seq = parser.has("sequence"), has_scn = parser.has("scenario");
   if (has_seq == has_scn)
     throw std::invalid_argument("plan: give exactly one of --sequence, --scenario");
@@ -261,21 +262,23 @@ int cmd_plan(const Args& args) {
       {"region", region_name(settings.path.region)},
       {"pipeline_settings", pipeline_settings}};
 
-  const std::filesystem::path out = *parser.get("out");
-  std::filesystem::create_directories(out);
-  write_file_atomically((out / "paths.csv").string(), paths_csv(run, settings.T_robot_camera));
+  // Written to a staging folder and moved into out at the end (bench/harness/out_dir.hpp).
+  harness::StagedOutput staged(out.string(), {"paths.csv", "paths.json", "metrics.json", "images"});
+  const std::filesystem::path stage = staged.path();
+  write_file_atomically((stage / "paths.csv").string(), paths_csv(run, settings.T_robot_camera));
   write_file_atomically(
-      (out / "paths.json").string(),
+      (stage / "paths.json").string(),
       paths_json(run, header, settings.T_robot_camera, info.T_chair_camera).dump(1));
   const json metrics = metrics_json(run, header);
-  write_file_atomically((out / "metrics.json").string(), metrics.dump(2));
+  write_file_atomically((stage / "metrics.json").string(), metrics.dump(2));
 
   std::size_t images = 0;
   if (!parser.has("no-images")) {
     const report::FigureLabel label{info.posture, header["subject"].get<std::string>(),
                                     backend->name(), ""};
-    images = harness::write_scene_figures(out.string(), run, info.T_chair_camera, label).size();
+    images = harness::write_scene_figures(stage.string(), run, info.T_chair_camera, label).size();
   }
+  staged.publish();
 
   const json& s = metrics["summary"];
   std::cout << std::fixed << std::setprecision(3) << "plan: " << info.name << " ("

@@ -1,12 +1,13 @@
 // `bathbench run --suite FILE --out DIR [--repeats N] [--backends a,b] [--shard K/N]
 // [--threads N]`: the benchmark (bench/harness/README.md). Exit 0 done, 2 bad input,
-// 130 stopped by Ctrl-C (the finished runs are written, marked complete: false).
+// 130 / 143 stopped by SIGINT / SIGTERM (the finished runs are written, marked complete: false).
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
 
 #include "algorithms/registration/registry.hpp"
 #include "bench/cli/arg_parser.hpp"
+#include "bench/harness/out_dir.hpp"
 #include "bench/harness/outputs.hpp"
 #include "bench/harness/progress.hpp"
 #include "bench/harness/runner.hpp"
@@ -62,6 +63,7 @@ int cmd_run(const Args& args) {
   if (!parser.parse(args)) return 0;
 
   const std::string out_dir = *parser.get("out");
+  harness::check_out_dir(out_dir, "run", {"images"});
   harness::Suite suite = harness::load_suite(*parser.get("suite"), out_dir);
   harness::expand_all_variants(suite, backend_names());
   if (const auto names = parser.get("backends"))
@@ -74,7 +76,6 @@ int cmd_run(const Args& args) {
   if (const auto shard = parser.get("shard")) options.shard = harness::parse_shard(*shard);
   options.progress = !parser.has("quiet");
   options.command_line = command_line("run", args);
-  options.out_dir = out_dir;
   if (parser.has("dry-run")) {
     harness::check_suite(suite);
     const auto all = harness::build_matrix(suite);
@@ -95,11 +96,16 @@ int cmd_run(const Args& args) {
   harness::InterruptGuard interrupt;
   options.stop_requested = [] { return harness::InterruptGuard::requested(); };
 
+  // Everything (the scene protocol's figures too) goes to a staging folder first, moved into
+  // out_dir only when complete: a failure leaves out_dir as it was.
+  harness::StagedOutput staged(out_dir, harness::run_output_names());
+  options.out_dir = staged.path();
   const harness::RunOutcome outcome = harness::run_suite(suite, options, harness::open_sequence);
-  harness::write_run_outputs(out_dir, outcome.results);
+  harness::write_run_outputs(staged.path(), outcome.results);
+  staged.publish();
   std::cerr << (outcome.interrupted ? "stopped early; finished runs written to " : "wrote ")
             << out_dir << "/results.json and the tables\n";
-  return outcome.interrupted ? 130 : 0;
+  return outcome.interrupted ? harness::InterruptGuard::exit_code() : 0;
 }
 
 }  // namespace bathbench::cli

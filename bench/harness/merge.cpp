@@ -5,17 +5,19 @@
 
 #include "bench/harness/runner.hpp"
 #include "datasets/io/atomic_file.hpp"
+#include "datasets/io/untrusted_input.hpp"
 
 namespace bathbench::harness {
 
 using nlohmann::json;
 
 json read_results(const std::string& path) {
+  const std::string text = read_file(path);
   json j;
   try {
-    j = json::parse(read_file(path));
+    j = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw std::invalid_argument(path + ": not valid JSON: " + e.what());
+    throw std::invalid_argument(not_json_message(path, text, e.byte));
   }
   if (!j.is_object() || j.value("format", "") != kResultsFormat) {
     throw std::invalid_argument(path + ": format: not " + std::string(kResultsFormat));

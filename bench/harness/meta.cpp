@@ -47,17 +47,27 @@ std::string utc_now() {
 
 }  // namespace
 
+GitState probe_git(const std::string& source_dir) {
+  // `git status` refreshes the index and writes it back under .git/index.lock unless told not
+  // to; a benchmark must not write into the tree it measures.
+  const std::string git = "git --no-optional-locks -C '" + source_dir + "' ";
+  GitState state;
+  state.revision = command_output(git + "rev-parse HEAD");
+  if (!state.revision.empty()) {
+    state.dirty = !command_output(git + "status --porcelain --untracked-files=no").empty();
+  }
+  return state;
+}
+
 nlohmann::json collect_meta(const MetaInput& in) {
-  const std::string git = std::string("git -C '") + BATHBENCH_BUILD_SOURCE_DIR + "' ";
-  std::string revision = command_output(git + "rev-parse HEAD");
+  const GitState git = probe_git(BATHBENCH_BUILD_SOURCE_DIR);
+  std::string revision = git.revision;
   std::string revision_source = "run time";
+  nlohmann::json dirty = git.dirty;
   if (revision.empty()) {
     revision = BATHBENCH_BUILD_GIT_REVISION;
     revision_source = "configure time";
-  }
-  nlohmann::json dirty = nullptr;  // unknown outside a work tree
-  if (revision_source == "run time") {
-    dirty = !command_output(git + "status --porcelain --untracked-files=no").empty();
+    dirty = nullptr;  // unknown outside a work tree
   }
   return {
       {"tool", std::string("bathbench ") + BATHBENCH_BUILD_VERSION},

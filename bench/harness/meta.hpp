@@ -25,6 +25,15 @@ struct MetaInput {
 /// configure time), compiler, flags, build type, CPU model, date (UTC) and the inputs above.
 nlohmann::json collect_meta(const MetaInput& input);
 
+/// The work tree at `source_dir`: its HEAD revision ("" outside a work tree) and whether a
+/// tracked file differs from it. Read-only: git runs with --no-optional-locks, so the probe
+/// never creates .git/index.lock or rewrites the index in the user's tree (issue 16).
+struct GitState {
+  std::string revision;
+  bool dirty = false;
+};
+GitState probe_git(const std::string& source_dir);
+
 /// Fields of results.json that hold times or dates: they differ between otherwise equal runs.
 bool is_time_field(const std::string& key);
 

@@ -457,24 +457,32 @@ Table path_table(const json& results) {
   return {md.str(), csv.str()};
 }
 
+namespace {
+
+constexpr const char* kTableNames[] = {"table1_runtime", "table2_rmse", "table_track",
+                                       "table3_path"};
+
+void write_table(const std::filesystem::path& dir, const char* name, const Table& table) {
+  write_file_atomically((dir / (std::string(name) + ".md")).string(), table.markdown);
+  write_file_atomically((dir / (std::string(name) + ".csv")).string(), table.csv);
+}
+
+}  // namespace
+
 void write_tables(const std::string& out_dir, const json& results) {
   const std::filesystem::path dir(out_dir);
-  const Table t1 = runtime_table(results);
-  write_file_atomically((dir / "table1_runtime.md").string(), t1.markdown);
-  write_file_atomically((dir / "table1_runtime.csv").string(), t1.csv);
-  const Table t2 = rmse_table(results);
-  write_file_atomically((dir / "table2_rmse.md").string(), t2.markdown);
-  write_file_atomically((dir / "table2_rmse.csv").string(), t2.csv);
-  if (has_protocol(results, "track")) {
-    const Table tt = track_table(results);
-    write_file_atomically((dir / "table_track.md").string(), tt.markdown);
-    write_file_atomically((dir / "table_track.csv").string(), tt.csv);
+  write_table(dir, kTableNames[0], runtime_table(results));
+  write_table(dir, kTableNames[1], rmse_table(results));
+  if (has_protocol(results, "track")) write_table(dir, kTableNames[2], track_table(results));
+  if (has_protocol(results, "scene")) write_table(dir, kTableNames[3], path_table(results));
+}
+
+std::vector<std::string> table_file_names() {
+  std::vector<std::string> names;
+  for (const char* name : kTableNames) {
+    for (const char* ext : {".md", ".csv"}) names.push_back(name + std::string(ext));
   }
-  if (has_protocol(results, "scene")) {
-    const Table t3 = path_table(results);
-    write_file_atomically((dir / "table3_path.md").string(), t3.markdown);
-    write_file_atomically((dir / "table3_path.csv").string(), t3.csv);
-  }
+  return names;
 }
 
 }  // namespace bathbench::harness

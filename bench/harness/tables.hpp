@@ -4,6 +4,7 @@
 // results hold track runs. Markdown for people, CSV (long format) for scripts.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace bathbench::harness {
 
@@ -29,5 +30,7 @@ bool has_protocol(const nlohmann::json& results, const std::string& protocol);
 /// Writes table1_runtime.{md,csv}, table2_rmse.{md,csv} and (with track runs)
 /// table_track.{md,csv} into out_dir, atomically.
 void write_tables(const std::string& out_dir, const nlohmann::json& results);
+/// Every file name write_tables() may write (the tables `run` owns in its out dir).
+std::vector<std::string> table_file_names();
 
 }  // namespace bathbench::harness
