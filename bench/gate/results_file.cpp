@@ -1,11 +1,13 @@
 #include "bench/gate/results_file.hpp"
 
 #include <algorithm>
-#include <fstream>
+#include <cmath>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <tuple>
+
+#include "datasets/io/atomic_file.hpp"
+#include "datasets/io/untrusted_input.hpp"
 
 namespace bathbench::gate {
 namespace {
@@ -16,12 +18,60 @@ constexpr const char* kFormat = "bathbench.results/1";
 constexpr const char* kKeyFields[] = {"variant", "scenario", "subject", "posture", "protocol"};
 
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::invalid_argument(path + ": read error");
-  return text.str();
+  try {
+    return read_file(path);  // refuses a FIFO or directory without blocking
+  } catch (const std::runtime_error& e) {
+    std::string why = e.what();
+    if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);
+    throw std::invalid_argument(path + ": cannot be read (" + why + ")");
+  }
+}
+
+// The figures compare.cpp reads. Each is a number or null (the harness writes a figure it could
+// not form as null); anything else makes the file unusable (exit 2), not a regression.
+constexpr const char* kMetricFields[] = {"runtime_s",
+                                         "rmse_mm",
+                                         "rmse_x_mm",
+                                         "rmse_y_mm",
+                                         "rmse_z_mm",
+                                         "floor_rmse_mm",
+                                         "nn_rmse_mm",
+                                         "rot_err_deg",
+                                         "trans_err_mm",
+                                         "path_rmse_mm",
+                                         "path_normal_max_mm",
+                                         "path_tangential_max_mm",
+                                         "path_within_tolerance",
+                                         "seg_iou"};
+
+// The fields every record of a protocol has (null when not formed), as the harness writes them.
+std::vector<const char*> required_metrics(const std::string& protocol) {
+  if (protocol == "scene") return {"runtime_s", "path_rmse_mm", "path_within_tolerance"};
+  return {"runtime_s", "rmse_mm"};
+}
+
+// `where` is "FILE: runs[i]", `record` names the run ("variant | scenario | protocol, repeat r").
+void check_metrics(const json& run, const std::string& where, const std::string& record) {
+  for (const char* key : kMetricFields) {
+    const auto it = run.find(key);
+    if (it == run.end() || it->is_null()) continue;
+    if (!it->is_number()) {
+      throw std::invalid_argument(where + "." + key + " (" + record +
+                                  "): expected a number or null, got " + it->type_name());
+    }
+    if (!std::isfinite(it->get<double>())) {
+      throw std::invalid_argument(where + "." + key + " (" + record + "): not a finite number");
+    }
+  }
+  for (const char* key : required_metrics(run["protocol"].get<std::string>())) {
+    if (!run.contains(key)) {
+      throw std::invalid_argument(where + "." + key + " (" + record + "): missing");
+    }
+  }
+  if (run["status"] == "ok" && !run["runtime_s"].is_number()) {
+    throw std::invalid_argument(where + ".runtime_s (" + record +
+                                "): null in a run whose status is ok");
+  }
 }
 
 std::string string_field(const json& run, const char* key) {
@@ -83,15 +133,20 @@ void check_results(const json& results, const std::string& file) {
     if (!run.contains("repeat") || !run["repeat"].is_number_integer()) {
       throw std::invalid_argument(where + ".repeat: missing or not an integer");
     }
+    check_metrics(run, where,
+                  run["variant"].get<std::string>() + " | " + run["scenario"].get<std::string>() +
+                      " | " + run["protocol"].get<std::string>() + ", repeat " +
+                      std::to_string(run["repeat"].get<long long>()));
   }
 }
 
 json read_results_file(const std::string& path) {
+  const std::string text = read_text(path);
   json results;
   try {
-    results = json::parse(read_text(path));
+    results = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw std::invalid_argument(path + ": not valid JSON: " + e.what());
+    throw std::invalid_argument(not_json_message(path, text, e.byte));
   }
   check_results(results, path);
   return results;

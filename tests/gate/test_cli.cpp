@@ -77,6 +77,29 @@ TEST(GateCli, ExitCodes) {
   EXPECT_EQ(run("--baseline " + a + " --current " + scratch("no_such.json")).exit_code, 2);
   EXPECT_EQ(run("--baseline " + a + " --current " + a + " --speed-rel -1").exit_code, 2);
   EXPECT_EQ(run("--baseline " + a).exit_code, 2);  // --current missing
+
+  // A malformed figure is unusable input (2), named with its file and record, not a regression.
+  for (const json& bad : {json("n/a"), json::object(), json(true)}) {
+    json malformed = baseline;
+    malformed["runs"][2]["rmse_mm"] = bad;
+    const std::string m = write("malformed.json", malformed);
+    for (const std::string& order :
+         {"--baseline " + a + " --current " + m, "--baseline " + m + " --current " + a}) {
+      const Outcome o = run(order);
+      EXPECT_EQ(o.exit_code, 2) << o.output;
+      EXPECT_NE(o.output.find(m + ": runs[2].rmse_mm (paper | tilt | pair, repeat 0)"),
+                std::string::npos)
+          << o.output;
+    }
+  }
+  // NaN is not JSON: a syntax error, named by its line and column only.
+  const std::string nan_file = scratch("nan.json");
+  std::ofstream(nan_file) << "{\"runs\": [NaN]}";
+  const Outcome nan = run("--baseline " + a + " --current " + nan_file);
+  EXPECT_EQ(nan.exit_code, 2) << nan.output;
+  EXPECT_NE(nan.output.find(nan_file + ": not valid JSON (syntax error at line 1, column 11)"),
+            std::string::npos)
+      << nan.output;
 }
 
 TEST(GateCli, JsonFormat) {

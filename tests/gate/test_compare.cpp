@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <string>
 
 #include "bench/gate/calibration.hpp"
@@ -372,6 +374,51 @@ TEST(GateResultsFile, BadFilesAreRejectedWithTheirName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "x.json: runs[3].posture: missing or not a string");
   }
+}
+
+// A figure that is not a number (or a protocol's field that is missing) makes the file
+// unusable, named with the record: never a "regression" (issue 16).
+TEST(GateResultsFile, MalformedMetricsAreUnusableAndNamed) {
+  struct Case {
+    std::function<void(json&)> edit;
+    std::string message;
+  };
+  const Case cases[] = {
+      {[](json& r) { r["rmse_mm"] = "3.0"; },
+       "x.json: runs[5].rmse_mm (icp | tilt | track, repeat 1): expected a number or null, got "
+       "string"},
+      {[](json& r) { r["runtime_s"] = json::object(); }, "runs[5].runtime_s"},
+      {[](json& r) { r["nn_rmse_mm"] = true; }, "runs[5].nn_rmse_mm"},
+      {[](json& r) { r.erase("rmse_mm"); },
+       "x.json: runs[5].rmse_mm (icp | tilt | track, repeat 1): missing"},
+      {[](json& r) { r["runtime_s"] = nullptr; },
+       "runs[5].runtime_s (icp | tilt | track, repeat "
+       "1): null in a run whose status is ok"},
+      {[](json& r) { r["rmse_mm"] = std::numeric_limits<double>::quiet_NaN(); },
+       "runs[5].rmse_mm (icp | tilt | track, repeat 1): not a finite number"},
+  };
+  for (const Case& c : cases) {
+    json results = make_results();
+    c.edit(results["runs"][5]);
+    try {
+      check_results(results, "x.json");
+      ADD_FAILURE() << "no throw for " << c.message;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+  // A failed run keeps its figures as null: usable.
+  json failed = make_results();
+  for (const char* key : {"runtime_s", "rmse_mm"}) failed["runs"][5][key] = nullptr;
+  failed["runs"][5]["status"] = "error: too few points";
+  EXPECT_NO_THROW(check_results(failed, "x.json"));
+  // In the scene protocol the path figures are the required ones.
+  json scene = make_results();
+  scene["runs"][0]["protocol"] = "scene";
+  EXPECT_THROW(check_results(scene, "x.json"), std::invalid_argument);
+  scene["runs"][0]["path_rmse_mm"] = 4.0;
+  scene["runs"][0]["path_within_tolerance"] = nullptr;
+  EXPECT_NO_THROW(check_results(scene, "x.json"));
 }
 
 TEST(GateResultsFile, CellsWithTheSameFieldsAreToldApartByTheHarnessCell) {
