@@ -70,37 +70,59 @@ std::string lzf_compress(const char* data, std::size_t size) {
   return out;
 }
 
-bool lzf_decompress(const char* data, std::size_t size, char* out, std::size_t out_size) {
+namespace {
+
+/// Decodes into out[0, out_size), or only counts when out is null; the bytes produced, or
+/// kCorrupt. A reference may reach back only over what was already produced.
+constexpr std::size_t kCorrupt = static_cast<std::size_t>(-1);
+
+std::size_t decode(const char* data, std::size_t size, char* out, std::size_t out_size) {
   const auto* ip = reinterpret_cast<const unsigned char*>(data);
   const auto* const in_end = ip + size;
-  auto* op = reinterpret_cast<unsigned char*>(out);
-  auto* const out_begin = op;
-  auto* const out_end = op + out_size;
+  auto* const op = reinterpret_cast<unsigned char*>(out);
+  std::size_t produced = 0;
   while (ip < in_end) {
-    std::size_t ctrl = *ip++;
+    const std::size_t ctrl = *ip++;
     if (ctrl < kMaxLiteral) {
       const std::size_t run = ctrl + 1;
-      if (static_cast<std::size_t>(in_end - ip) < run) return false;
-      if (static_cast<std::size_t>(out_end - op) < run) return false;
-      std::memcpy(op, ip, run);
-      op += run;
+      if (static_cast<std::size_t>(in_end - ip) < run) return kCorrupt;
+      if (op != nullptr) {
+        if (out_size - produced < run) return kCorrupt;
+        std::memcpy(op + produced, ip, run);
+      }
+      produced += run;
       ip += run;
     } else {
       std::size_t len = ctrl >> 5;
-      if (ip >= in_end) return false;
+      if (ip >= in_end) return kCorrupt;
       if (len == 7) {
         len += *ip++;
-        if (ip >= in_end) return false;
+        if (ip >= in_end) return kCorrupt;
       }
       const std::size_t offset = ((ctrl & 0x1f) << 8) + *ip++ + 1;
       len += 2;
-      if (static_cast<std::size_t>(op - out_begin) < offset) return false;
-      if (static_cast<std::size_t>(out_end - op) < len) return false;
-      const unsigned char* ref = op - offset;
-      for (std::size_t k = 0; k < len; ++k) *op++ = *ref++;  // may overlap: byte by byte
+      if (produced < offset) return kCorrupt;
+      if (op != nullptr) {
+        if (out_size - produced < len) return kCorrupt;
+        for (std::size_t k = 0; k < len; ++k) {  // may overlap: byte by byte
+          op[produced + k] = op[produced + k - offset];
+        }
+      }
+      produced += len;
     }
   }
-  return op == out_end;
+  return produced;
+}
+
+}  // namespace
+
+bool lzf_decompress(const char* data, std::size_t size, char* out, std::size_t out_size) {
+  return decode(data, size, out, out_size) == out_size;
+}
+
+bool lzf_decoded_size(const char* data, std::size_t size, std::size_t* decoded) {
+  *decoded = decode(data, size, nullptr, 0);
+  return *decoded != kCorrupt;
 }
 
 }  // namespace bathbench

@@ -15,10 +15,18 @@ std::string lzf_compress(const char* data, std::size_t size);
 /// exactly out_size bytes.
 bool lzf_decompress(const char* data, std::size_t size, char* out, std::size_t out_size);
 
-/// The most bytes any valid stream of `compressed` bytes can expand to (a 3-byte reference
-/// yields at most 264 bytes: 88 per byte), to reject absurd headers before allocating.
+/// What a stream would decompress to, found by walking it without writing anything: lets a
+/// reader check a header's declared size before it allocates. False when the stream is corrupt.
+bool lzf_decoded_size(const char* data, std::size_t size, std::size_t* decoded);
+
+/// The most bytes any valid stream of `compressed` bytes expands to. A stream starts with a
+/// literal (a reference needs output behind it); after that a 3-byte reference yields at most
+/// 264 bytes and a 2-byte one 8, so the best stream is a 1-byte literal, then 3-byte
+/// references, the remainder spent on a longer first literal or a short reference.
 inline std::size_t lzf_max_expansion(std::size_t compressed) {
-  return compressed * 88 + 32;
+  if (compressed < 2) return 0;
+  constexpr std::size_t kRemainder[3] = {1, 2, 9};
+  return 264 * ((compressed - 2) / 3) + kRemainder[(compressed - 2) % 3];
 }
 
 }  // namespace bathbench

@@ -253,6 +253,16 @@ void decode_compressed(const std::string& path, const std::string& bytes, const 
     fail(path, "corrupt LZF stream: " + std::to_string(compressed) + " bytes cannot expand to " +
                    std::to_string(uncompressed));
   }
+  // The declared size is checked against what the stream really holds before the points and the
+  // buffer are allocated, so a header that lies costs one pass over the file, not its claim.
+  std::size_t decoded = 0;
+  if (!lzf_decoded_size(p + 8, compressed, &decoded)) {
+    fail(path, "corrupt LZF stream in binary_compressed data");
+  }
+  if (decoded != uncompressed) {
+    fail(path, "corrupt LZF stream: it expands to " + std::to_string(decoded) +
+                   " bytes, the binary_compressed header declares " + std::to_string(uncompressed));
+  }
   out.resize(h.points);
   std::string raw(uncompressed, '\0');
   if (!lzf_decompress(p + 8, compressed, raw.data(), raw.size())) {

@@ -224,6 +224,13 @@ class BodyReader {
   PlyFormat format_;
 };
 
+/// Skips all of e's items. An element without properties takes no bytes, so the header's size
+/// check cannot bound its count: looping over it could take forever.
+void skip_elements(BodyReader& body, const PlyElement& e) {
+  if (e.props.empty()) return;
+  for (uint64_t i = 0; i < e.count; ++i) body.skip_element(e);
+}
+
 const PlyElement& vertex_element(const std::string& path, const PlyHeader& h) {
   for (const PlyElement& e : h.elements) {
     if (e.name == "vertex") return e;
@@ -237,7 +244,7 @@ void read_vertices(const std::string& path, const PlyHeader& h, BodyReader& body
   const PlyElement& vertex = vertex_element(path, h);
   for (const PlyElement& e : h.elements) {
     if (&e == &vertex) break;
-    for (uint64_t i = 0; i < e.count; ++i) body.skip_element(e);
+    skip_elements(body, e);
   }
   out.resize(vertex.count);
   std::vector<Column> columns;
@@ -344,7 +351,7 @@ Mesh read_ply_mesh(const std::string& path) {
       continue;
     }
     if (e.name != "face") {
-      for (uint64_t i = 0; i < e.count; ++i) body.skip_element(e);
+      skip_elements(body, e);
       continue;
     }
     int index_prop = -1;

@@ -1,5 +1,7 @@
 # Tests of datasets/io (PCD, PLY, LZF, atomic files) and datasets/recorded.
 bathbench_test(test_io_cloud SOURCES test_cloud_io.cpp test_lzf.cpp LIBS bathbench_io)
+# Its own executable: it replaces the global operator new to measure the readers' allocations.
+bathbench_test(test_io_bounds SOURCES test_read_bounds.cpp LIBS bathbench_io)
 
 # PCL interop: the top-level find_package(PCL) does not list `io`, so it is asked for here.
 find_package(PCL REQUIRED COMPONENTS io)
