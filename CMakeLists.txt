@@ -16,6 +16,25 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BATHBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BATHBENCH_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(BATHBENCH_WERROR "Treat warnings in bathbench's own code as errors" OFF)
+# Hardening builds (issue 16; fuzz/README.md), each in a build folder of its own.
+option(BATHBENCH_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer, stop at the first error"
+       OFF)
+option(BATHBENCH_FUZZ "The libFuzzer targets of fuzz/ (clang only), with ASan and UBSan" OFF)
+
+if(BATHBENCH_SANITIZE OR BATHBENCH_FUZZ)
+  # Everything built in such a tree is instrumented, so a bad access inside the readers is seen.
+  set(bathbench_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all
+                           -fno-omit-frame-pointer)
+  add_compile_options(${bathbench_sanitizers})
+  add_link_options(${bathbench_sanitizers})
+endif()
+if(BATHBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BATHBENCH_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage feedback for every library; only the fuzz targets link libFuzzer's main().
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters features keypoints registration)
@@ -49,4 +68,7 @@ add_subdirectory(bench)
 if(BATHBENCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(BATHBENCH_FUZZ)
+  add_subdirectory(fuzz)
 endif()

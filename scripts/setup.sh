@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config git
           libpcl-dev pcl-tools libopen3d-dev libeigen3-dev nlohmann-json3-dev
-          libosmesa6-dev libpng-dev libbenchmark-dev libgtest-dev)
+          libosmesa6-dev libpng-dev libbenchmark-dev libgtest-dev
+          clang-14 libclang-rt-14-dev)  # the fuzz targets (scripts/fuzz.sh): clang and libFuzzer
 
 missing=()
 for p in "${packages[@]}"; do

@@ -139,8 +139,8 @@ FolderSequence::FolderSequence(const std::string& dir) : dir_(dir) {
   const json& cam = field(j, "camera", f, "");
   CameraIntrinsics& c = info_.camera;
   const double w = number(cam, "width", f, "camera."), h = number(cam, "height", f, "camera.");
-  if (w < 1 || h < 1 || w != std::floor(w) || h != std::floor(h)) {
-    bad(f, "camera.width/height", "must be positive integers");
+  if (w < 1 || h < 1 || w > 1e6 || h > 1e6 || w != std::floor(w) || h != std::floor(h)) {
+    bad(f, "camera.width/height", "must be integers from 1 to 1000000");
   }
   c.width = static_cast<int>(w);
   c.height = static_cast<int>(h);
