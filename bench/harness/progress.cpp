@@ -79,13 +79,16 @@ void Progress::finish(const std::string& message) {
 
 InterruptGuard::InterruptGuard() {
   g_signal = 0;
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  for (const int s : {SIGINT, SIGTERM}) {
+    // A signal ignored when we started (nohup, a shell's background job) stays ignored.
+    if (std::signal(s, on_stop_signal) == SIG_IGN) std::signal(s, SIG_IGN);
+  }
 }
 
 InterruptGuard::~InterruptGuard() {
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  for (const int s : {SIGINT, SIGTERM}) {
+    if (std::signal(s, SIG_DFL) == SIG_IGN) std::signal(s, SIG_IGN);
+  }
 }
 
 bool InterruptGuard::requested() {

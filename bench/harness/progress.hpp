@@ -27,7 +27,7 @@ class Progress {
 
 /// While alive, the first SIGINT or SIGTERM (what Slurm and CI time limits send) only sets a
 /// flag: the command stops at its next check, writes what finished and exits with exit_code().
-/// A second signal ends the process as usual.
+/// A second signal ends the process as usual. A signal ignored at start (nohup) stays ignored.
 class InterruptGuard {
  public:
   InterruptGuard();
