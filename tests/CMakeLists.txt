@@ -10,7 +10,8 @@ function(bathbench_test name)
   target_compile_definitions(${name} PRIVATE
     BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BATHBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Labelled by executable, so that a run can pick whole executables (scripts/sanitize.sh).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
 foreach(area io synthetic sequence registration variants pipeline harness render gate cli)

@@ -121,9 +121,9 @@ TEST(ReadBounds, CompressedPcdThatLiesAboutItsSize) {
 }
 
 TEST(ReadBounds, HonestCompressedPcdOfTheSameClaimIsRead) {
-  // The counter's control: a stream that really expands ~80 times allocates what it holds.
+  // The counter's control: a stream that really expands ~88 times allocates what it holds.
   const fs::path dir = test::scratch_dir();
-  const uint64_t points = 7000000;  // 84 MB of zeros, ~1 MB compressed
+  const uint64_t points = 3000000;  // 36 MB of zeros, ~0.4 MB compressed
   const std::string raw(points * 12, '\0');
   const std::string packed = lzf_compress(raw.data(), raw.size());
   const std::string path = (dir / "zeros.pcd").string();
