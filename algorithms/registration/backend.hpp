@@ -41,10 +41,18 @@ class Backend {
   virtual std::string label() const = 0;        ///< for tables, e.g. "This paper's algorithm"
   virtual std::string description() const = 0;  ///< one paragraph for `list`
   virtual SettingsTable& settings() = 0;
-  /// Registers `source` onto `target` starting from `T_guess` (= T_target_source guess).
-  /// Bad input (too few points) throws std::invalid_argument; non-convergence is a status.
-  virtual RegistrationResult align(const Cloud& source, const Cloud& target,
-                                   const Eigen::Isometry3d& T_guess) = 0;
+  /// Registers `source` onto `target` starting from `T_guess` (= T_target_source guess). The
+  /// guards of guards.hpp run around every backend's align_impl(): non-finite points are
+  /// dropped; bad input (a non-rigid guess, too few points, coincident or collinear points, an
+  /// extent or a position no back has) throws std::invalid_argument; a non-finite or non-rigid
+  /// T, non-convergence or an unchanged guess where the clouds lie apart is a status, not "ok".
+  RegistrationResult align(const Cloud& source, const Cloud& target,
+                           const Eigen::Isometry3d& T_guess);
+
+ protected:
+  /// The backend's own registration; it sees only clouds that passed the input guard.
+  virtual RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                        const Eigen::Isometry3d& T_guess) = 0;
 };
 
 }  // namespace bathbench

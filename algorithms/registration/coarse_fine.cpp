@@ -39,57 +39,65 @@ double run_fine(const stages::PointCloud::Ptr& source, const stages::PointCloud:
 }  // namespace
 
 void bind_fine(SettingsTable& table, CoarseFineSettings& s) {
-  table.add("fine_voxel_m", &s.fine_voxel_m, "m",
+  table.add("fine_voxel_m", &s.fine_voxel_m, "m", {0.0, 1.0},
             "voxel edge for ICP (0 = full resolution); finer than voxel_m because point-to-point "
             "ICP slides along a smooth back at 10 mm");
-  table.add("icp_max_correspondence_m", &s.icp.max_correspondence_m, "m",
+  table.add("icp_max_correspondence_m", &s.icp.max_correspondence_m, "m", {1e-4, 1.0},
             "ICP ignores pairs farther apart than this");
-  table.add("icp_max_iterations", &s.icp.max_iterations, "", "ICP iteration cap (Eq. 9)");
-  table.add("icp_translation_epsilon_m", &s.icp.translation_epsilon_m, "m",
+  table.add("icp_max_iterations", &s.icp.max_iterations, "", {1, 100000},
+            "ICP iteration cap (Eq. 9)");
+  table.add("icp_translation_epsilon_m", &s.icp.translation_epsilon_m, "m", {0.0, 0.1},
             "ICP stops when a step moves less than this (and turns less than the next)");
-  table.add("icp_rotation_epsilon_rad", &s.icp.rotation_epsilon_rad, "rad",
+  table.add("icp_rotation_epsilon_rad", &s.icp.rotation_epsilon_rad, "rad", {0.0, 0.1},
             "ICP stops when a step turns less than this (and moves less than the last)");
-  table.add("icp_anderson_window", &s.icp.anderson_window, "",
+  table.add("icp_anderson_window", &s.icp.anderson_window, "", {0, 50},
             "steps the Anderson acceleration of ICP extrapolates over (0 = plain ICP); "
             "plain point-to-point ICP creeps along a smooth back");
 }
 
 void bind_coarse_fine(SettingsTable& table, CoarseFineSettings& s, Descriptor descriptor,
                       Keypoints keypoints) {
-  table.add("voxel_m", &s.voxel_m, "m", "voxel edge of the coarse stage (Eq. 3)");
-  table.add("normal_radius_m", &s.normal_radius_m, "m",
+  table.add("voxel_m", &s.voxel_m, "m", {1e-4, 1.0}, "voxel edge of the coarse stage (Eq. 3)");
+  table.add("normal_radius_m", &s.normal_radius_m, "m", {1e-4, 1.0},
             "radius of the normal estimate, oriented toward the sensor");
   if (keypoints == Keypoints::kIss) {
-    table.add("iss_salient_radius_m", &s.iss.salient_radius_m, "m", "ISS radius r (Eqs. 4-5)");
-    table.add("iss_non_max_radius_m", &s.iss.non_max_radius_m, "m",
+    table.add("iss_salient_radius_m", &s.iss.salient_radius_m, "m", {1e-4, 1.0},
+              "ISS radius r (Eqs. 4-5)");
+    table.add("iss_non_max_radius_m", &s.iss.non_max_radius_m, "m", {1e-4, 1.0},
               "ISS non-maximum suppression radius");
-    table.add("iss_delta1", &s.iss.delta1, "", "ISS threshold: lambda2/lambda1 <= delta1 (Eq. 6)");
-    table.add("iss_delta2", &s.iss.delta2, "", "ISS threshold: lambda3/lambda2 <= delta2 (Eq. 6)");
-    table.add("iss_min_neighbors", &s.iss.min_neighbors, "", "ISS needs this many neighbours");
+    table.add("iss_delta1", &s.iss.delta1, "", {1e-6, 1.0},
+              "ISS threshold: lambda2/lambda1 <= delta1 (Eq. 6)");
+    table.add("iss_delta2", &s.iss.delta2, "", {1e-6, 1.0},
+              "ISS threshold: lambda3/lambda2 <= delta2 (Eq. 6)");
+    table.add("iss_min_neighbors", &s.iss.min_neighbors, "", {3, 100000},
+              "ISS needs this many neighbours");
   }
-  table.add("feature_radius_m", &s.feature_radius_m, "m",
+  table.add("feature_radius_m", &s.feature_radius_m, "m", {1e-4, 1.0},
             descriptor == Descriptor::kFpfh ? "FPFH radius (Eq. 7)" : "3DSC outer radius");
   if (descriptor == Descriptor::kShapeContext) {
-    table.add("sc_min_radius_m", &s.sc_min_radius_m, "m", "3DSC innermost shell radius");
-    table.add("sc_density_radius_m", &s.sc_density_radius_m, "m", "3DSC local density radius");
+    table.add("sc_min_radius_m", &s.sc_min_radius_m, "m", {1e-4, 1.0},
+              "3DSC innermost shell radius");
+    table.add("sc_density_radius_m", &s.sc_density_radius_m, "m", {1e-4, 1.0},
+              "3DSC local density radius");
   }
-  table.add("sac_min_sample_distance_m", &s.sac.min_sample_distance_m, "m",
+  table.add("sac_min_sample_distance_m", &s.sac.min_sample_distance_m, "m", {0.0, 1.0},
             "SAC-IA samples lie at least this far apart");
-  table.add("sac_huber_threshold_m", &s.sac.huber_threshold_m, "m",
+  table.add("sac_huber_threshold_m", &s.sac.huber_threshold_m, "m", {1e-5, 1.0},
             "t_e of the Huber error (Eq. 8)");
-  table.add("sac_max_iterations", &s.sac.max_iterations, "", "SAC-IA hypotheses drawn");
-  table.add("sac_samples", &s.sac.samples, "", "points per SAC-IA hypothesis");
-  table.add("sac_k_correspondences", &s.sac.k_correspondences, "",
+  table.add("sac_max_iterations", &s.sac.max_iterations, "", {1, 10000000},
+            "SAC-IA hypotheses drawn");
+  table.add("sac_samples", &s.sac.samples, "", {3, 1000}, "points per SAC-IA hypothesis");
+  table.add("sac_k_correspondences", &s.sac.k_correspondences, "", {1, 1000},
             "a sample's match is drawn among this many nearest features");
-  table.add("seed", &s.sac.seed, "", "seed of SAC-IA's sampling");
+  table.add("seed", &s.sac.seed, "", {0, 2147483647}, "seed of SAC-IA's sampling");
   bind_fine(table, s);
-  table.add("threads", &s.threads, "", "threads for normals and descriptors");
+  table.add("threads", &s.threads, "", {1, 256}, "threads for normals and descriptors");
   table.add("track_skip_coarse", &s.track_skip_coarse,
             "from a non-identity guess run ICP alone first and skip the coarse stage when that "
             "fit is good (off: the paper's method runs in full on every frame)");
-  table.add("track_min_overlap", &s.track_min_overlap, "",
+  table.add("track_min_overlap", &s.track_min_overlap, "", {0.0, 1.0},
             "the skip needs at least this share of the fine source points paired");
-  table.add("track_max_fitness_m", &s.track_max_fitness_m, "m",
+  table.add("track_max_fitness_m", &s.track_max_fitness_m, "m", {0.0, 1.0},
             "the skip needs an ICP inlier RMSE of at most this");
 }
 

@@ -125,43 +125,47 @@ double score_of(const Points& source, const VoxelPlaneMap& map, const Eigen::Iso
 class FastTrackBackend final : public Backend {
  public:
   FastTrackBackend() {
-    table_.add("source_voxel_m", &s_.source_voxel_m, "m",
+    table_.add("source_voxel_m", &s_.source_voxel_m, "m", {1e-3, 1.0},
                "source voxel edge (centroids); 6 mm keeps ~5k points of a back");
-    table_.add("target_stride", &s_.target_stride, "",
+    table_.add("target_stride", &s_.target_stride, "", {1, 1000},
                "every k-th finite target point builds the plane map (1 = all)");
-    table_.add("cell_m", &s_.map.cell_m, "m",
+    table_.add("cell_m", &s_.map.cell_m, "m", {1e-3, 1.0},
                "edge of the finest target plane cells; 10 mm holds ~60 D455 points at 0.86 m");
-    table_.add("levels", &s_.map.levels, "",
+    table_.add("levels", &s_.map.levels, "", {1, 8},
                "plane levels, cells of cell_m * 2^k; 3 (10/20/40 mm) reach ~2 cm");
-    table_.add("min_points_per_cell", &s_.map.min_points, "", "a cell with fewer has no plane");
-    table_.add("planarity", &s_.map.planarity, "",
+    table_.add("min_points_per_cell", &s_.map.min_points, "", {3, 100000},
+               "a cell with fewer has no plane");
+    table_.add("planarity", &s_.map.planarity, "", {0.0, 1.0},
                "a cell's plane needs lambda_min <= planarity * lambda_mid");
-    table_.add("max_iterations", &s_.icp.max_iterations, "", "Gauss-Newton steps per level");
-    table_.add("kernel_fraction", &s_.icp.kernel_fraction, "",
+    table_.add("max_iterations", &s_.icp.max_iterations, "", {1, 10000},
+               "Gauss-Newton steps per level");
+    table_.add("kernel_fraction", &s_.icp.kernel_fraction, "", {1e-3, 10.0},
                "Geman-McClure scale as a fraction of the level's cell edge");
-    table_.add("min_kernel_m", &s_.icp.min_kernel_m, "m",
+    table_.add("min_kernel_m", &s_.icp.min_kernel_m, "m", {1e-5, 1.0},
                "smallest Geman-McClure scale (about twice the sensor noise)");
-    table_.add("translation_epsilon_m", &s_.icp.translation_epsilon_m, "m",
+    table_.add("translation_epsilon_m", &s_.icp.translation_epsilon_m, "m", {0.0, 0.1},
                "a level stops when a step moves less than this and turns less than the next");
-    table_.add("rotation_epsilon_rad", &s_.icp.rotation_epsilon_rad, "rad",
+    table_.add("rotation_epsilon_rad", &s_.icp.rotation_epsilon_rad, "rad", {0.0, 0.1},
                "a level stops when a step turns less than this and moves less than the last");
-    table_.add("coarse_points", &s_.coarse_points, "", "source points of the coarse levels");
-    table_.add("inlier_m", &s_.inlier_m, "m",
+    table_.add("coarse_points", &s_.coarse_points, "", {6, 10000000},
+               "source points of the coarse levels");
+    table_.add("inlier_m", &s_.inlier_m, "m", {1e-5, 1.0},
                "point-to-plane distance within which a point counts for fitness and overlap");
-    table_.add("min_overlap", &s_.min_overlap, "",
+    table_.add("min_overlap", &s_.min_overlap, "", {0.0, 1.0},
                "share of source inliers below which the result is reported not converged");
     table_.add("global_step", &s_.global_step,
                "coarse stage also starts from the centroids and the principal axes");
-    table_.add("settled_step_m", &s_.settled_step_m, "m",
+    table_.add("settled_step_m", &s_.settled_step_m, "m", {0.0, 0.1},
                "at the iteration cap, a last step shorter than this (and a turn shorter than "
                "this / 0.1 m) still counts as converged (a non-rigid back never stops exactly)");
     table_.add("track_skip_coarse", &s_.track_skip_coarse,
                "from a non-identity guess run track_levels alone first and skip the coarse "
                "stage when that fit is good");
-    table_.add("track_levels", &s_.track_levels, "", "levels (finest first) of the skip path");
-    table_.add("track_min_overlap", &s_.track_min_overlap, "",
+    table_.add("track_levels", &s_.track_levels, "", {1, 8},
+               "levels (finest first) of the skip path");
+    table_.add("track_min_overlap", &s_.track_min_overlap, "", {0.0, 1.0},
                "the skip needs at least this share of source inliers");
-    table_.add("track_max_fitness_m", &s_.track_max_fitness_m, "m",
+    table_.add("track_max_fitness_m", &s_.track_max_fitness_m, "m", {0.0, 1.0},
                "the skip needs a fitness of at most this");
   }
   std::string name() const override { return "fast_track"; }
@@ -174,8 +178,8 @@ class FastTrackBackend final : public Backend {
   }
   SettingsTable& settings() override { return table_; }
 
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     Stopwatch total;
     Stopwatch watch;
     RegistrationResult result;

@@ -46,7 +46,9 @@ std::uint64_t capacity_for(std::size_t n) {
   return c;
 }
 
-// An open-addressing table from key to a dense id, ids in first-insertion order.
+// An open-addressing table from key to a dense id, ids in first-insertion order. It doubles
+// whenever it is half full, so a sparse cloud (one point per cell) never fills it; ids survive
+// the rehash, so the result does not depend on the initial size.
 class KeyTable {
  public:
   explicit KeyTable(std::size_t expected)
@@ -56,8 +58,13 @@ class KeyTable {
     std::uint64_t s = slot_of(key, mask_);
     while (keys_[s] != kEmpty && keys_[s] != key) s = (s + 1) & mask_;
     if (keys_[s] == kEmpty) {
+      if (2 * (size_ + 1) > keys_.size()) {
+        grow();
+        return find_or_insert(key, next);
+      }
       keys_[s] = key;
       ids_[s] = next;
+      ++size_;
     }
     return ids_[s];
   }
@@ -72,9 +79,26 @@ class KeyTable {
   }
 
  private:
+  void grow() {
+    std::vector<std::uint64_t> keys(2 * keys_.size(), kEmpty);
+    std::vector<std::int32_t> ids(keys.size(), -1);
+    const std::uint64_t mask = keys.size() - 1;
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+      if (keys_[i] == kEmpty) continue;
+      std::uint64_t s = slot_of(keys_[i], mask);
+      while (keys[s] != kEmpty) s = (s + 1) & mask;
+      keys[s] = keys_[i];
+      ids[s] = ids_[i];
+    }
+    keys_.swap(keys);
+    ids_.swap(ids);
+    mask_ = mask;
+  }
+
   std::vector<std::uint64_t> keys_;
   std::vector<std::int32_t> ids_;
   std::uint64_t mask_;
+  std::size_t size_ = 0;
 };
 
 // Sums relative to a reference point, so that double round-off stays far below the noise:
@@ -138,7 +162,12 @@ VoxelPlaneMap::VoxelPlaneMap(const Points& points, const Eigen::Vector3f& viewpo
   }
   Moments total;
   for (const auto& m : fine) total.merge(m);
-  if (total.n() < 3.0) throw std::invalid_argument("fast_track: the target cloud is out of range");
+  if (total.n() < 3.0) {
+    throw std::invalid_argument(
+        "fast_track: fewer than 3 target points lie within the plane map's +-" +
+        std::to_string(static_cast<double>(kOffset) * cell_m_) +
+        " m of the origin (units? frame?)");
+  }
   centroid_ = ref + total.mean();
   covariance_ = total.covariance();
 
@@ -236,6 +265,11 @@ Points voxel_centroids(const Points& points, double voxel_m) {
     }
     sums[id] += p - ref;
     counts[id] += 1;
+  }
+  if (sums.empty()) {
+    throw std::invalid_argument("fast_track: no point lies within the voxel grid's +-" +
+                                std::to_string(static_cast<double>(kOffset) * voxel_m) +
+                                " m of the origin (units? frame?)");
   }
   Points out;
   out.reserve(sums.size());

@@ -52,7 +52,8 @@ class VoxelPlaneMap {
 };
 
 /// Voxel-grid centroids of `points` (one per occupied cell of edge voxel_m), in the order the
-/// cells are first met, so the output does not depend on anything but the input order.
+/// cells are first met, so the output does not depend on anything but the input order. Throws
+/// std::invalid_argument when no point lies within the grid's range (2^20 cells from the origin).
 Points voxel_centroids(const Points& points, double voxel_m);
 
 }  // namespace bathbench

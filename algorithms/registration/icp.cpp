@@ -19,8 +19,8 @@ class IcpBackend final : public Backend {
            "few degrees and centimetres.";
   }
   SettingsTable& settings() override { return table_; }
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     return align_fine_only(source, target, T_guess, settings_);
   }
 

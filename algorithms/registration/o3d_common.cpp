@@ -83,36 +83,37 @@ Eigen::Isometry3d to_isometry(const Eigen::Matrix4d& T) {
 }
 
 void bind_global_features(SettingsTable& table, GlobalIcpSettings& s) {
-  table.add("voxel_m", &s.voxel_m, "m", "voxel edge of the coarse stage");
-  table.add("normal_radius_m", &s.normal_radius_m, "m",
+  table.add("voxel_m", &s.voxel_m, "m", {1e-4, 1.0}, "voxel edge of the coarse stage");
+  table.add("normal_radius_m", &s.normal_radius_m, "m", {1e-4, 1.0},
             "normal radius of the coarse stage, oriented toward the sensor");
-  table.add("normal_max_nn", &s.normal_max_nn, "", "normal neighbour cap");
-  table.add("feature_radius_m", &s.feature_radius_m, "m", "FPFH radius");
-  table.add("feature_max_nn", &s.feature_max_nn, "", "FPFH neighbour cap");
+  table.add("normal_max_nn", &s.normal_max_nn, "", {3, 10000}, "normal neighbour cap");
+  table.add("feature_radius_m", &s.feature_radius_m, "m", {1e-4, 1.0}, "FPFH radius");
+  table.add("feature_max_nn", &s.feature_max_nn, "", {3, 100000}, "FPFH neighbour cap");
 }
 
 void bind_global_fine(SettingsTable& table, GlobalIcpSettings& s) {
-  table.add("fine_voxel_m", &s.fine_voxel_m, "m", "voxel edge of the ICP stage");
-  table.add("fine_normal_radius_m", &s.fine_normal_radius_m, "m",
+  table.add("fine_voxel_m", &s.fine_voxel_m, "m", {1e-4, 1.0}, "voxel edge of the ICP stage");
+  table.add("fine_normal_radius_m", &s.fine_normal_radius_m, "m", {1e-4, 1.0},
             "normal radius of the ICP stage's target");
-  table.add("icp_max_correspondence_m", &s.icp_max_correspondence_m, "m",
+  table.add("icp_max_correspondence_m", &s.icp_max_correspondence_m, "m", {1e-4, 1.0},
             "ICP drops pairs farther apart (after the coarse stage)");
-  table.add("icp_max_iterations", &s.icp_max_iterations, "", "ICP iteration cap");
-  table.add("icp_relative_rmse", &s.icp_relative_rmse, "",
+  table.add("icp_max_iterations", &s.icp_max_iterations, "", {1, 100000}, "ICP iteration cap");
+  table.add("icp_relative_rmse", &s.icp_relative_rmse, "", {0.0, 1.0},
             "ICP stops when RMSE and fitness change by less than this share");
-  table.add("min_overlap", &s.min_overlap, "",
+  table.add("min_overlap", &s.min_overlap, "", {0.0, 1.0},
             "share of source inliers below which the result is reported not converged");
   table.add("track_skip_coarse", &s.track_skip_coarse,
             "from a non-identity guess run ICP alone first and skip the coarse stage when "
             "that fit is good");
-  table.add("track_max_correspondence_m", &s.track_max_correspondence_m, "m",
+  table.add("track_max_correspondence_m", &s.track_max_correspondence_m, "m", {1e-4, 1.0},
             "ICP cut-off of that first try");
-  table.add("track_min_overlap", &s.track_min_overlap, "",
+  table.add("track_min_overlap", &s.track_min_overlap, "", {0.0, 1.0},
             "the skip needs at least this share of source inliers");
-  table.add("track_max_fitness_m", &s.track_max_fitness_m, "m",
+  table.add("track_max_fitness_m", &s.track_max_fitness_m, "m", {0.0, 1.0},
             "the skip needs an inlier RMSE of at most this");
-  table.add("seed", &s.seed, "", "seed of Open3D's global random generator");
-  table.add("threads", &s.threads, "", "Open3D OpenMP threads (set and restored per call)");
+  table.add("seed", &s.seed, "", {0, 2147483647}, "seed of Open3D's global random generator");
+  table.add("threads", &s.threads, "", {1, 256},
+            "Open3D OpenMP threads (set and restored per call)");
 }
 
 RegistrationResult align_global_icp(const Cloud& source, const Cloud& target,

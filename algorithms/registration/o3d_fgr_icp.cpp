@@ -27,12 +27,13 @@ class O3dFgrIcpBackend final : public Backend {
  public:
   O3dFgrIcpBackend() {
     o3d::bind_global_features(table_, s_.flow);
-    table_.add("fgr_max_correspondence_m", &s_.fgr_max_correspondence_m, "m",
+    table_.add("fgr_max_correspondence_m", &s_.fgr_max_correspondence_m, "m", {1e-4, 1.0},
                "FGR's final robust-kernel distance");
-    table_.add("fgr_iterations", &s_.fgr_iterations, "", "FGR graduated non-convexity iterations");
-    table_.add("fgr_tuple_scale", &s_.fgr_tuple_scale, "",
+    table_.add("fgr_iterations", &s_.fgr_iterations, "", {1, 100000},
+               "FGR graduated non-convexity iterations");
+    table_.add("fgr_tuple_scale", &s_.fgr_tuple_scale, "", {1e-3, 1.0},
                "FGR tuple test: the edge lengths agree to this ratio");
-    table_.add("fgr_max_tuples", &s_.fgr_max_tuples, "", "FGR tuples kept");
+    table_.add("fgr_max_tuples", &s_.fgr_max_tuples, "", {3, 10000000}, "FGR tuples kept");
     o3d::bind_global_fine(table_, s_.flow);
   }
   std::string name() const override { return "o3d_fgr_icp"; }
@@ -44,8 +45,8 @@ class O3dFgrIcpBackend final : public Backend {
   }
   SettingsTable& settings() override { return table_; }
 
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     const auto fgr = [this](const o3g::PointCloud& src, const o3g::PointCloud& tgt,
                             const o3r::Feature& src_f, const o3r::Feature& tgt_f) {
       const o3r::FastGlobalRegistrationOption option(1.4, true, true, s_.fgr_max_correspondence_m,

@@ -27,18 +27,20 @@ struct O3dPointToPlaneSettings {
 class O3dPointToPlaneBackend final : public Backend {
  public:
   O3dPointToPlaneBackend() {
-    table_.add("voxel_m", &s_.voxel_m, "m", "voxel edge of both clouds (Open3D VoxelDownSample)");
-    table_.add("normal_radius_m", &s_.normal_radius_m, "m",
+    table_.add("voxel_m", &s_.voxel_m, "m", {1e-4, 1.0},
+               "voxel edge of both clouds (Open3D VoxelDownSample)");
+    table_.add("normal_radius_m", &s_.normal_radius_m, "m", {1e-4, 1.0},
                "normal search radius, normals oriented toward the sensor");
-    table_.add("normal_max_nn", &s_.normal_max_nn, "", "normal search neighbour cap");
-    table_.add("max_correspondence_m", &s_.max_correspondence_m, "m",
+    table_.add("normal_max_nn", &s_.normal_max_nn, "", {3, 10000}, "normal search neighbour cap");
+    table_.add("max_correspondence_m", &s_.max_correspondence_m, "m", {1e-4, 1.0},
                "ICP drops pairs farther apart; 20 mm covers a near guess");
-    table_.add("max_iterations", &s_.max_iterations, "", "ICP iteration cap");
-    table_.add("relative_rmse", &s_.relative_rmse, "",
+    table_.add("max_iterations", &s_.max_iterations, "", {1, 100000}, "ICP iteration cap");
+    table_.add("relative_rmse", &s_.relative_rmse, "", {0.0, 1.0},
                "ICP stops when its RMSE (and fitness) change by less than this share");
-    table_.add("min_overlap", &s_.min_overlap, "",
+    table_.add("min_overlap", &s_.min_overlap, "", {0.0, 1.0},
                "share of source inliers below which the result is reported not converged");
-    table_.add("threads", &s_.threads, "", "Open3D OpenMP threads (set and restored per call)");
+    table_.add("threads", &s_.threads, "", {1, 256},
+               "Open3D OpenMP threads (set and restored per call)");
   }
   std::string name() const override { return "o3d_p2plane"; }
   std::string label() const override { return "Open3D point-to-plane ICP"; }
@@ -49,8 +51,8 @@ class O3dPointToPlaneBackend final : public Backend {
   }
   SettingsTable& settings() override { return table_; }
 
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     Stopwatch total;
     Stopwatch watch;
     RegistrationResult result;

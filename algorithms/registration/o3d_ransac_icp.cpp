@@ -27,14 +27,15 @@ class O3dRansacIcpBackend final : public Backend {
  public:
   O3dRansacIcpBackend() {
     o3d::bind_global_features(table_, s_.flow);
-    table_.add("ransac_max_correspondence_m", &s_.ransac_max_correspondence_m, "m",
+    table_.add("ransac_max_correspondence_m", &s_.ransac_max_correspondence_m, "m", {1e-4, 1.0},
                "RANSAC inlier distance (and distance checker)");
     table_.add("ransac_mutual_filter", &s_.ransac_mutual_filter,
                "RANSAC keeps only mutual nearest feature matches");
-    table_.add("ransac_edge_similarity", &s_.ransac_edge_similarity, "",
+    table_.add("ransac_edge_similarity", &s_.ransac_edge_similarity, "", {0.0, 1.0},
                "edge-length checker: the sampled triangles' edges agree to this ratio");
-    table_.add("ransac_max_iterations", &s_.ransac_max_iterations, "", "RANSAC hypotheses at most");
-    table_.add("ransac_confidence", &s_.ransac_confidence, "",
+    table_.add("ransac_max_iterations", &s_.ransac_max_iterations, "", {1, 100000000},
+               "RANSAC hypotheses at most");
+    table_.add("ransac_confidence", &s_.ransac_confidence, "", {0.0, 1.0},
                "RANSAC stops once this confident of its best hypothesis");
     o3d::bind_global_fine(table_, s_.flow);
   }
@@ -48,8 +49,8 @@ class O3dRansacIcpBackend final : public Backend {
   }
   SettingsTable& settings() override { return table_; }
 
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     const auto ransac = [this](const o3g::PointCloud& src, const o3g::PointCloud& tgt,
                                const o3r::Feature& src_f, const o3r::Feature& tgt_f) {
       const o3r::CorrespondenceCheckerBasedOnEdgeLength edge(s_.ransac_edge_similarity);

@@ -18,8 +18,8 @@ class PaperBackend final : public Backend {
            "fine_voxel_m.";
   }
   SettingsTable& settings() override { return table_; }
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     return align_coarse_fine(source, target, T_guess, settings_, Descriptor::kFpfh,
                              Keypoints::kIss);
   }

@@ -28,16 +28,17 @@ using Gicp =
 class PclGicpBackend final : public Backend {
  public:
   PclGicpBackend() {
-    table_.add("voxel_m", &s_.voxel_m, "m", "voxel edge of both clouds (centroids)");
-    table_.add("k_covariance", &s_.k_covariance, "", "neighbours of each point's covariance");
-    table_.add("max_correspondence_m", &s_.max_correspondence_m, "m",
+    table_.add("voxel_m", &s_.voxel_m, "m", {0.0, 1.0}, "voxel edge of both clouds (centroids)");
+    table_.add("k_covariance", &s_.k_covariance, "", {3, 1000},
+               "neighbours of each point's covariance");
+    table_.add("max_correspondence_m", &s_.max_correspondence_m, "m", {1e-4, 1.0},
                "GICP drops pairs farther apart; 20 mm covers a near guess");
-    table_.add("max_iterations", &s_.max_iterations, "", "GICP iteration cap");
-    table_.add("translation_epsilon_m", &s_.translation_epsilon_m, "m",
+    table_.add("max_iterations", &s_.max_iterations, "", {1, 100000}, "GICP iteration cap");
+    table_.add("translation_epsilon_m", &s_.translation_epsilon_m, "m", {0.0, 0.1},
                "GICP stops when a step moves less than this and turns less than the next");
-    table_.add("rotation_epsilon_rad", &s_.rotation_epsilon_rad, "rad",
+    table_.add("rotation_epsilon_rad", &s_.rotation_epsilon_rad, "rad", {0.0, 0.1},
                "GICP stops when a step turns less than this and moves less than the last");
-    table_.add("max_optimizer_iterations", &s_.max_optimizer_iterations, "",
+    table_.add("max_optimizer_iterations", &s_.max_optimizer_iterations, "", {1, 100000},
                "BFGS iterations inside each GICP iteration");
   }
   std::string name() const override { return "pcl_gicp"; }
@@ -49,8 +50,8 @@ class PclGicpBackend final : public Backend {
   }
   SettingsTable& settings() override { return table_; }
 
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     Stopwatch total;
     Stopwatch watch;
     RegistrationResult result;

@@ -28,12 +28,14 @@ using Ndt = stages::WithIterations<pcl::NormalDistributionsTransform<pcl::PointX
 class PclNdtBackend final : public Backend {
  public:
   PclNdtBackend() {
-    table_.add("source_voxel_m", &s_.source_voxel_m, "m", "voxel edge of the source cloud");
-    table_.add("resolution_m", &s_.resolution_m, "m", "NDT cell edge of the target");
-    table_.add("step_size_m", &s_.step_size_m, "m", "longest step of the line search");
-    table_.add("outlier_ratio", &s_.outlier_ratio, "", "share of outliers in NDT's score");
-    table_.add("max_iterations", &s_.max_iterations, "", "NDT iteration cap");
-    table_.add("transformation_epsilon", &s_.transformation_epsilon, "m",
+    table_.add("source_voxel_m", &s_.source_voxel_m, "m", {0.0, 1.0},
+               "voxel edge of the source cloud");
+    table_.add("resolution_m", &s_.resolution_m, "m", {1e-3, 1.0}, "NDT cell edge of the target");
+    table_.add("step_size_m", &s_.step_size_m, "m", {1e-5, 1.0}, "longest step of the line search");
+    table_.add("outlier_ratio", &s_.outlier_ratio, "", {0.0, 0.99},
+               "share of outliers in NDT's score");
+    table_.add("max_iterations", &s_.max_iterations, "", {1, 100000}, "NDT iteration cap");
+    table_.add("transformation_epsilon", &s_.transformation_epsilon, "m", {0.0, 0.1},
                "NDT stops when a step (metres and radians in one vector) is shorter");
   }
   std::string name() const override { return "pcl_ndt"; }
@@ -45,8 +47,8 @@ class PclNdtBackend final : public Backend {
   }
   SettingsTable& settings() override { return table_; }
 
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     Stopwatch total;
     Stopwatch watch;
     RegistrationResult result;

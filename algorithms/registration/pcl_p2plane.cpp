@@ -41,15 +41,15 @@ NormalPointCloud::Ptr with_normals(const stages::PointCloud::Ptr& cloud, double 
 class PclPointToPlaneBackend final : public Backend {
  public:
   PclPointToPlaneBackend() {
-    table_.add("voxel_m", &s_.voxel_m, "m", "voxel edge of both clouds (centroids)");
-    table_.add("normal_radius_m", &s_.normal_radius_m, "m",
+    table_.add("voxel_m", &s_.voxel_m, "m", {0.0, 1.0}, "voxel edge of both clouds (centroids)");
+    table_.add("normal_radius_m", &s_.normal_radius_m, "m", {1e-4, 1.0},
                "normal PCA radius, oriented toward the sensor");
-    table_.add("max_correspondence_m", &s_.max_correspondence_m, "m",
+    table_.add("max_correspondence_m", &s_.max_correspondence_m, "m", {1e-4, 1.0},
                "ICP drops pairs farther apart; 20 mm covers a near guess");
-    table_.add("max_iterations", &s_.max_iterations, "", "ICP iteration cap");
-    table_.add("translation_epsilon_m", &s_.translation_epsilon_m, "m",
+    table_.add("max_iterations", &s_.max_iterations, "", {1, 100000}, "ICP iteration cap");
+    table_.add("translation_epsilon_m", &s_.translation_epsilon_m, "m", {0.0, 0.1},
                "ICP stops when a step moves less than this (and turns less than as many rad)");
-    table_.add("threads", &s_.threads, "", "OpenMP threads of the normal estimate");
+    table_.add("threads", &s_.threads, "", {1, 256}, "OpenMP threads of the normal estimate");
   }
   std::string name() const override { return "pcl_p2plane"; }
   std::string label() const override { return "PCL point-to-plane ICP"; }
@@ -60,8 +60,8 @@ class PclPointToPlaneBackend final : public Backend {
   }
   SettingsTable& settings() override { return table_; }
 
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     Stopwatch total;
     Stopwatch watch;
     RegistrationResult result;

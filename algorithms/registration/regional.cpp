@@ -41,20 +41,22 @@ class RegionalBackend final : public Backend, public LocalMotion {
  public:
   RegionalBackend() : global_(make_fast_track_backend()) {
     s_.icp.prior_weight = 0.01;  // measured: 0.1 holds the quadrants too close to the global fit
-    table_.add("source_voxel_m", &s_.source_voxel_m, "m", "source voxel edge of the regions");
-    table_.add("cell_m", &s_.map.cell_m, "m", "finest target plane cell of the regions");
-    table_.add("levels", &s_.map.levels, "", "plane levels of the regional refinement");
-    table_.add("prior_weight", &s_.icp.prior_weight, "",
+    table_.add("source_voxel_m", &s_.source_voxel_m, "m", {1e-3, 1.0},
+               "source voxel edge of the regions");
+    table_.add("cell_m", &s_.map.cell_m, "m", {1e-3, 1.0},
+               "finest target plane cell of the regions");
+    table_.add("levels", &s_.map.levels, "", {1, 8}, "plane levels of the regional refinement");
+    table_.add("prior_weight", &s_.icp.prior_weight, "", {0.0, 1e6},
                "stiffness holding each region near the global estimate, per unit of data weight");
-    table_.add("prior_length_m", &s_.icp.prior_length_m, "m",
+    table_.add("prior_length_m", &s_.icp.prior_length_m, "m", {1e-3, 5.0},
                "lever arm that turns the rotation prior into metres");
-    table_.add("blend_m", &s_.blend_m, "m",
+    table_.add("blend_m", &s_.blend_m, "m", {1e-3, 1.0},
                "half-width of the smooth blend across region boundaries (and region overlap)");
-    table_.add("min_region_points", &s_.min_region_points, "",
+    table_.add("min_region_points", &s_.min_region_points, "", {6, 10000000},
                "a region with fewer source voxels keeps the global transform");
-    table_.add("min_region_overlap", &s_.min_region_overlap, "",
+    table_.add("min_region_overlap", &s_.min_region_overlap, "", {0.0, 1.0},
                "a region fit with a smaller inlier share keeps the global transform");
-    table_.add("inlier_m", &s_.inlier_m, "m", "inlier distance of the region check");
+    table_.add("inlier_m", &s_.inlier_m, "m", {1e-5, 1.0}, "inlier distance of the region check");
   }
   std::string name() const override { return "regional"; }
   std::string label() const override { return "Regional (ours, non-rigid)"; }
@@ -77,8 +79,8 @@ class RegionalBackend final : public Backend, public LocalMotion {
     return out;
   }
 
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     if (!(s_.blend_m > 0.0)) throw std::invalid_argument("regional: blend_m must be > 0");
     regions_.fill(Eigen::Isometry3d::Identity());
     Stopwatch total;

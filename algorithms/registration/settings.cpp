@@ -1,5 +1,7 @@
 #include "algorithms/registration/settings.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -28,39 +30,84 @@ std::string format_double(double value) {
   throw std::invalid_argument("setting '" + name + "': '" + value + "' is not " + expected);
 }
 
+std::string range_text(const Range& range, bool integer) {
+  const bool any_double = range.min == -std::numeric_limits<double>::max() &&
+                          range.max == std::numeric_limits<double>::max();
+  const bool any_int = range.min == static_cast<double>(std::numeric_limits<int>::min()) &&
+                       range.max == static_cast<double>(std::numeric_limits<int>::max());
+  if (any_double || any_int) return "any";
+  if (integer) {
+    return std::to_string(static_cast<long long>(range.min)) + ".." +
+           std::to_string(static_cast<long long>(range.max));
+  }
+  return format_double(range.min) + ".." + format_double(range.max);
+}
+
+void check_default(const std::string& name, double value, const Range& range, bool integer) {
+  if (!(value >= range.min && value <= range.max)) {
+    throw std::logic_error("setting '" + name + "': default " + format_double(value) +
+                           " is outside its declared range " + range_text(range, integer));
+  }
+}
+
 }  // namespace
 
 void SettingsTable::add(const std::string& name, double* field, const std::string& unit,
-                        const std::string& doc) {
-  settings_.push_back({name, "double", unit, doc, format_double(*field),
+                        Range range, const std::string& doc) {
+  check_default(name, *field, range, false);
+  const std::string text = range_text(range, false);
+  settings_.push_back({name, "double", unit, doc, format_double(*field), text,
                        [field] { return format_double(*field); },
-                       [name, field](const std::string& value) {
+                       [name, field, range, text](const std::string& value) {
                          char* end = nullptr;
                          const double parsed = std::strtod(value.c_str(), &end);
                          if (value.empty() || *end != '\0' || !std::isfinite(parsed)) {
                            bad_value(name, value, "a finite number");
                          }
+                         if (!(parsed >= range.min && parsed <= range.max)) {
+                           bad_value(name, value, "in the range " + text);
+                         }
                          *field = parsed;
                        }});
 }
 
+void SettingsTable::add(const std::string& name, int* field, const std::string& unit, Range range,
+                        const std::string& doc) {
+  check_default(name, *field, range, true);
+  const std::string text = range_text(range, true);
+  settings_.push_back({name, "int", unit, doc, std::to_string(*field), text,
+                       [field] { return std::to_string(*field); },
+                       [name, field, range, text](const std::string& value) {
+                         char* end = nullptr;
+                         errno = 0;
+                         const long long parsed = std::strtoll(value.c_str(), &end, 10);
+                         if (value.empty() || *end != '\0' || errno == ERANGE) {
+                           bad_value(name, value, "an integer");
+                         }
+                         if (!(static_cast<double>(parsed) >= range.min &&
+                               static_cast<double>(parsed) <= range.max)) {
+                           bad_value(name, value, "in the range " + text);
+                         }
+                         *field = static_cast<int>(parsed);
+                       }});
+}
+
+void SettingsTable::add(const std::string& name, double* field, const std::string& unit,
+                        const std::string& doc) {
+  add(name, field, unit, {-std::numeric_limits<double>::max(), std::numeric_limits<double>::max()},
+      doc);
+}
+
 void SettingsTable::add(const std::string& name, int* field, const std::string& unit,
                         const std::string& doc) {
-  settings_.push_back(
-      {name, "int", unit, doc, std::to_string(*field), [field] { return std::to_string(*field); },
-       [name, field](const std::string& value) {
-         char* end = nullptr;
-         const long parsed = std::strtol(value.c_str(), &end, 10);
-         if (value.empty() || *end != '\0' || parsed < std::numeric_limits<int>::min() ||
-             parsed > std::numeric_limits<int>::max()) {
-           bad_value(name, value, "an integer");
-         }
-         *field = static_cast<int>(parsed);
-       }});
+  add(name, field, unit,
+      {static_cast<double>(std::numeric_limits<int>::min()),
+       static_cast<double>(std::numeric_limits<int>::max())},
+      doc);
 }
 
 void SettingsTable::add(const std::string& name, bool* field, const std::string& doc) {
-  settings_.push_back({name, "bool", "", doc, *field ? "true" : "false",
+  settings_.push_back({name, "bool", "", doc, *field ? "true" : "false", "true|false",
                        [field] { return std::string(*field ? "true" : "false"); },
                        [name, field](const std::string& value) {
                          if (value == "true" || value == "1") {
@@ -73,9 +120,22 @@ void SettingsTable::add(const std::string& name, bool* field, const std::string&
                        }});
 }
 
-void SettingsTable::add(const std::string& name, std::string* field, const std::string& doc) {
-  settings_.push_back({name, "string", "", doc, *field, [field] { return *field; },
-                       [field](const std::string& value) { *field = value; }});
+void SettingsTable::add(const std::string& name, std::string* field,
+                        std::vector<std::string> allowed, const std::string& doc) {
+  std::string text;
+  for (const auto& a : allowed) text += (text.empty() ? "" : "|") + a;
+  const auto allows = [allowed](const std::string& value) {
+    return std::find(allowed.begin(), allowed.end(), value) != allowed.end();
+  };
+  if (!allows(*field)) {
+    throw std::logic_error("setting '" + name + "': default '" + *field + "' is not one of " +
+                           text);
+  }
+  settings_.push_back({name, "string", "", doc, *field, text, [field] { return *field; },
+                       [name, field, allows, text](const std::string& value) {
+                         if (!allows(value)) bad_value(name, value, "one of " + text);
+                         *field = value;
+                       }});
 }
 
 const Setting& SettingsTable::find(const std::string& name) const {

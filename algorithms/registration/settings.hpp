@@ -1,12 +1,20 @@
 #pragma once
 // A table of named, documented settings bound to the fields of a backend's settings struct, so
-// that `key=value` overrides (command line, suites) reach them by name. An unknown key or a
-// value that does not parse is an error (std::invalid_argument naming the key).
+// that `key=value` overrides (command line, suites) reach them by name. Every number is declared
+// with the range it may take, next to its default, unit and doc. An unknown key, a value that
+// does not parse or one outside its range is an error (std::invalid_argument naming the key, the
+// value and the range), so a bad value stops at the edge instead of inside an algorithm.
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace bathbench {
+
+/// The values a number may take, both ends included (integers are compared exactly).
+struct Range {
+  double min;
+  double max;
+};
 
 struct Setting {
   std::string name;
@@ -14,16 +22,26 @@ struct Setting {
   std::string unit;  ///< "m", "s", "deg", "" for counts and flags
   std::string doc;
   std::string default_value;
+  std::string range;  ///< "min..max" for numbers, "true|false", or the allowed strings "a|b"
   std::function<std::string()> get;
   std::function<void(const std::string&)> set;  ///< throws std::invalid_argument
 };
 
 class SettingsTable {
  public:
+  /// Binds `field` (its current value is the default, which must lie in `range`: a
+  /// std::logic_error otherwise, a bug of the table's author).
+  void add(const std::string& name, double* field, const std::string& unit, Range range,
+           const std::string& doc);
+  void add(const std::string& name, int* field, const std::string& unit, Range range,
+           const std::string& doc);
+  void add(const std::string& name, bool* field, const std::string& doc);
+  void add(const std::string& name, std::string* field, std::vector<std::string> allowed,
+           const std::string& doc);
+  /// Without a declared range (the scene pipeline's settings, not yet bounded): any finite
+  /// number, any int.
   void add(const std::string& name, double* field, const std::string& unit, const std::string& doc);
   void add(const std::string& name, int* field, const std::string& unit, const std::string& doc);
-  void add(const std::string& name, bool* field, const std::string& doc);
-  void add(const std::string& name, std::string* field, const std::string& doc);
 
   const std::vector<Setting>& all() const { return settings_; }
   const Setting& find(const std::string& name) const;  ///< throws on an unknown name

@@ -18,8 +18,8 @@ class StandardCoarseFineBackend final : public Backend {
            "SAC-IA (Eq. 8), point-to-point ICP (Eq. 9).";
   }
   SettingsTable& settings() override { return table_; }
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     return align_coarse_fine(source, target, T_guess, settings_, Descriptor::kFpfh,
                              Keypoints::kAll);
   }

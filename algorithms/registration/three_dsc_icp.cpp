@@ -19,8 +19,8 @@ class ThreeDscIcpBackend final : public Backend {
            "descriptors (1980 bins) at ISS keypoints, SAC-IA (Eq. 8), point-to-point ICP.";
   }
   SettingsTable& settings() override { return table_; }
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     return align_coarse_fine(source, target, T_guess, settings_, Descriptor::kShapeContext,
                              Keypoints::kIss);
   }

@@ -36,6 +36,7 @@ int cmd_list(const Args& args) {
                           {"type", s.type},
                           {"default", s.default_value},
                           {"unit", s.unit},
+                          {"range", s.range},
                           {"doc", s.doc}});
     }
     backends.push_back({{"name", backend->name()},
@@ -62,7 +63,8 @@ int cmd_list(const Args& args) {
       const std::string unit = s["unit"].get<std::string>();
       std::cout << "    " << s["name"].get<std::string>() << " = "
                 << s["default"].get<std::string>() << (unit.empty() ? "" : " [" + unit + "]")
-                << "  " << s["doc"].get<std::string>() << "\n";
+                << "  (" << s["range"].get<std::string>() << ")  " << s["doc"].get<std::string>()
+                << "\n";
     }
     std::cout << "\n";
   }

@@ -26,8 +26,8 @@ class SlowedIcp final : public Backend {
   std::string label() const override { return "ICP slowed (test only)"; }
   std::string description() const override { return "icp, its work done 20 times over"; }
   SettingsTable& settings() override { return icp_->settings(); }
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override {
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
     RegistrationResult result;
     for (int k = 0; k < kSlowdown; ++k) result = icp_->align(source, target, T_guess);
     return result;

@@ -18,7 +18,8 @@ class ScriptedBackend final : public Backend {
   std::string label() const override { return "scripted"; }
   std::string description() const override { return "test double"; }
   SettingsTable& settings() override { return table_; }
-  RegistrationResult align(const Cloud&, const Cloud&, const Eigen::Isometry3d& guess) override {
+  RegistrationResult align_impl(const Cloud&, const Cloud&,
+                                const Eigen::Isometry3d& guess) override {
     guesses.push_back(guess);
     RegistrationResult r = script.front();
     script.pop_front();
@@ -38,7 +39,7 @@ class BendingBackend final : public Backend, public LocalMotion {
   std::string label() const override { return "bending"; }
   std::string description() const override { return "test double"; }
   SettingsTable& settings() override { return table_; }
-  RegistrationResult align(const Cloud&, const Cloud&, const Eigen::Isometry3d&) override {
+  RegistrationResult align_impl(const Cloud&, const Cloud&, const Eigen::Isometry3d&) override {
     RegistrationResult r;
     r.T_target_source = T;
     r.converged = true;

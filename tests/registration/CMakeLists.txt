@@ -1,2 +1,5 @@
 bathbench_test(test_registration_backends SOURCES test_backends.cpp
                LIBS bathbench_registration bathbench_patch)
+# Issue 16: every registered backend through every class of bad input, each case in a child.
+bathbench_test(test_registration_bad_inputs SOURCES test_bad_inputs.cpp
+               LIBS bathbench_registration bathbench_patch)
