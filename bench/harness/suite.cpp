@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "algorithms/pipeline/pipeline_settings.hpp"
-#include "algorithms/registration/registry.hpp"
 #include "datasets/io/atomic_file.hpp"
 
 namespace bathbench::harness {
@@ -228,27 +227,6 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
     }
   } else {
     r.fail("variants", "must be a non-empty array or \"all\"");
-  }
-  // Each variant's settings go onto a fresh backend now, so that an unknown backend or key, or a
-  // value outside its declared range, is an error when the suite is read, not mid-run. The
-  // runner applies them the same way (runner.cpp, configured_backend).
-  std::vector<VariantSpec> to_check = suite.variants;
-  if (suite.all_variants) {
-    for (const auto& name : backend_names()) to_check.push_back({name, name, {}});
-  }
-  for (const auto& v : to_check) {
-    try {
-      const auto backend = make_backend(v.backend);
-      auto& table = backend->settings();
-      const bool has_threads =
-          std::any_of(table.all().begin(), table.all().end(),
-                      [](const Setting& setting) { return setting.name == "threads"; });
-      if (has_threads && !v.set.count("threads"))
-        table.set("threads", std::to_string(suite.threads));
-      for (const auto& [key, value] : v.set) table.set(key, value);
-    } catch (const std::invalid_argument& e) {
-      r.fail("variant '" + v.variant + "'", e.what());
-    }
   }
   return suite;
 }
