@@ -78,7 +78,8 @@ std::vector<int> scene_frame_indices(int frame_count, const ScenePipelineSetting
 }
 
 SceneRun run_scene_pipeline(const SequenceSource& sequence, Backend& backend,
-                            const ScenePipelineSettings& s, const SceneProgress& progress) {
+                            const ScenePipelineSettings& s, const SceneProgress& progress,
+                            const BeforeRegistration& before_registration) {
   SceneRun run;
   const SequenceInfo& info = sequence.info();
   const std::vector<int> indices = scene_frame_indices(info.frame_count, s);
@@ -141,6 +142,7 @@ SceneRun run_scene_pipeline(const SequenceSource& sequence, Backend& backend,
       rec.update.status = "segmentation: " + rec.segmentation_status;
       rec.update.T_total = dynamic.T_total();
     } else {
+      if (before_registration) before_registration(rec.index, dynamic.T_total());
       const auto tr = Clock::now();
       try {
         rec.update = dynamic.update(back.back_camera);

@@ -66,10 +66,14 @@ struct SceneRun {
 };
 
 using SceneProgress = std::function<void(int done, int total)>;
+/// Called right before frame `index` is registered, with the path's transform T_{ref,0} so far
+/// (lets a ground-truth baseline answer for exactly this frame; bench/harness/baselines.hpp).
+using BeforeRegistration = std::function<void(int index, const Eigen::Isometry3d& T_total)>;
 
 SceneRun run_scene_pipeline(const SequenceSource& sequence, Backend& backend,
                             const ScenePipelineSettings& settings,
-                            const SceneProgress& progress = {});
+                            const SceneProgress& progress = {},
+                            const BeforeRegistration& before_registration = {});
 
 /// The frame indices the run visits (frame_step, max_frames, the last frame included).
 std::vector<int> scene_frame_indices(int frame_count, const ScenePipelineSettings& settings);

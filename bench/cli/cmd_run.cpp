@@ -85,9 +85,11 @@ int cmd_run(const Args& args) {
               << options.shard.text() << "; " << suite.warmup << " warm-up + " << suite.repeats
               << " timed runs per cell, " << suite.threads << " thread(s)\nvariants";
     for (const auto& v : suite.variants) std::cout << " " << v.variant;
+    std::cout << "\nbaselines";
+    for (const auto& b : suite.baselines) std::cout << " " << b;
     std::cout << "\n";
     for (const auto& c : cells) {
-      std::cout << "cell " << c.index << ": " << suite.variants[c.variant].variant << " | "
+      std::cout << "cell " << c.index << ": " << harness::variant_of(suite, c).variant << " | "
                 << suite.sequences[c.sequence].label() << " | " << c.protocol << "\n";
     }
     return 0;

@@ -389,7 +389,12 @@ Comparison compare_results(const json& baseline, const json& current, const Tole
     cell.rows.push_back(success_row(b, c));
 
     const Value bt = median_field(b, "runtime_s"), ct = median_field(c, "runtime_s");
-    if (!relative) {
+    // A baseline (identity, rigid_oracle: the harness's, no registration) takes no time worth
+    // judging: its time is shown, never a speed verdict.
+    const bool is_baseline = !b.runs.empty() && b.runs.front().value("baseline", false);
+    if (is_baseline) {
+      cell.rows.push_back(info_row("runtime_s", bt, ct, 4, " s"));
+    } else if (!relative) {
       cell.rows.push_back(speed_row("runtime_s", bt, ct, 4, tol));
     } else {
       cell.rows.push_back(info_row("runtime_s", bt, ct, 4, " s"));
@@ -413,6 +418,13 @@ Comparison compare_results(const json& baseline, const json& current, const Tole
       cell.rows.push_back(share_row("path_within_tolerance",
                                     median_field(b, "path_within_tolerance"),
                                     median_field(c, "path_within_tolerance"), tol));
+      // The frames after the reference only (frame 0's path always lies inside).
+      cell.rows.push_back(share_row("scored_path_within_tolerance",
+                                    median_field(b, "scored_path_within_tolerance"),
+                                    median_field(c, "scored_path_within_tolerance"), tol));
+      cell.rows.push_back(accuracy_row("scored_path_rmse_mm",
+                                       median_field(b, "scored_path_rmse_mm"),
+                                       median_field(c, "scored_path_rmse_mm"), tol));
       cell.rows.push_back(
           info_row("seg_iou", median_field(b, "seg_iou"), median_field(c, "seg_iou"), 3, ""));
       out.cells.push_back(std::move(cell));

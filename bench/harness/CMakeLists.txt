@@ -13,7 +13,7 @@ endif()
 configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bench/harness/build_info.hpp)
 
 add_library(bathbench_harness STATIC
-  metrics.cpp suite.cpp run_matrix.cpp protocols.cpp progress.cpp meta.cpp runner.cpp
+  metrics.cpp baselines.cpp suite.cpp run_matrix.cpp protocols.cpp progress.cpp meta.cpp runner.cpp
   sequences.cpp tables.cpp outputs.cpp report_step.cpp merge.cpp scene_protocol.cpp
   scene_figures.cpp)
 target_include_directories(bathbench_harness PUBLIC ${PROJECT_SOURCE_DIR}

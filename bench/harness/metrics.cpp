@@ -2,11 +2,14 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace bathbench::harness {
 namespace {
@@ -22,10 +25,12 @@ class KdTree {
     if (!points_.empty()) root_ = build(0, static_cast<int>(index_.size()));
   }
 
-  double nearest_squared(const Eigen::Vector3d& query) const {
+  /// Index into the points of the nearest one (-1 for an empty tree).
+  int nearest(const Eigen::Vector3d& query) const {
     double best = std::numeric_limits<double>::infinity();
-    if (root_ >= 0) search(root_, query, best);
-    return best;
+    int best_index = -1;
+    if (root_ >= 0) search(root_, query, best, best_index);
+    return best_index;
   }
 
  private:
@@ -59,11 +64,15 @@ class KdTree {
     return static_cast<int>(nodes_.size()) - 1;
   }
 
-  void search(int id, const Eigen::Vector3d& q, double& best) const {
+  void search(int id, const Eigen::Vector3d& q, double& best, int& best_index) const {
     const Node& node = nodes_[id];
     if (node.axis < 0) {
       for (int i = node.begin; i < node.end; ++i) {
-        best = std::min(best, (points_[index_[i]].cast<double>() - q).squaredNorm());
+        const double d = (points_[index_[i]].cast<double>() - q).squaredNorm();
+        if (d < best) {
+          best = d;
+          best_index = index_[i];
+        }
       }
       return;
     }
@@ -71,8 +80,8 @@ class KdTree {
     const double delta = q[node.axis] - node.split;
     const int near = delta < 0.0 ? node.left : node.right;
     const int far = delta < 0.0 ? node.right : node.left;
-    search(near, q, best);
-    if (delta * delta < best) search(far, q, best);
+    search(near, q, best, best_index);
+    if (delta * delta < best) search(far, q, best, best_index);
   }
 
   const Points& points_;
@@ -116,6 +125,13 @@ Correspondences ground_truth_correspondences(const PointTable& source_frame,
     const int face = source_frame.face[k];
     out.source.push_back(surface_point(source_mesh, face, source_frame.u[k], source_frame.v[k]));
     out.target.push_back(surface_point(target_mesh, face, source_frame.u[k], source_frame.v[k]));
+    const Eigen::Vector3i& t = target_mesh.triangles[face];
+    const Eigen::Vector3d a = target_mesh.vertices[t[0]].cast<double>();
+    const Eigen::Vector3d n = (target_mesh.vertices[t[1]].cast<double>() - a)
+                                  .cross(target_mesh.vertices[t[2]].cast<double>() - a);
+    // A degenerate face has no normal: its whole error then counts as tangential.
+    out.normal.push_back(n.norm() > 0.0 ? Eigen::Vector3d(n.normalized())
+                                        : Eigen::Vector3d::Zero());
   }
   return out;
 }
@@ -148,11 +164,44 @@ Eigen::Isometry3d best_rigid_transform(const Vectors& from, const Vectors& to) {
 }
 
 double nn_rmse_m(const Points& query, const Points& reference) {
-  if (query.empty() || reference.empty()) return kNaN;
+  return nn_residual_m(query, reference).rmse_m;
+}
+
+NnResidual nn_residual_m(const Points& query, const Points& reference) {
+  if (query.empty() || reference.empty()) return {kNaN, kNaN, kNaN, kNaN};
   const KdTree tree(reference);
-  double sum = 0.0;
-  for (const auto& q : query) sum += tree.nearest_squared(q.cast<double>());
-  return rms(sum, query.size());
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double total = 0.0;  // summed on its own, as nn_rmse_m always did (the same bits)
+  for (const auto& q : query) {
+    const Eigen::Vector3d d =
+        reference[tree.nearest(q.cast<double>())].cast<double>() - q.cast<double>();
+    sum += d.cwiseAbs2();
+    total += d.squaredNorm();
+  }
+  return {rms(total, query.size()), rms(sum.x(), query.size()), rms(sum.y(), query.size()),
+          rms(sum.z(), query.size())};
+}
+
+Points voxel_centroids(const Points& points, double voxel_m) {
+  if (!(voxel_m > 0.0)) throw std::invalid_argument("voxel_centroids: voxel_m must be > 0");
+  std::map<std::array<long long, 3>, std::pair<Eigen::Vector3d, int>> cubes;
+  for (const auto& p : points) {
+    if (!p.allFinite()) continue;
+    const std::array<long long, 3> key = {
+        static_cast<long long>(std::floor(double(p.x()) / voxel_m)),
+        static_cast<long long>(std::floor(double(p.y()) / voxel_m)),
+        static_cast<long long>(std::floor(double(p.z()) / voxel_m))};
+    auto& cube = cubes[key];
+    if (cube.second == 0) cube.first.setZero();
+    cube.first += p.cast<double>();
+    ++cube.second;
+  }
+  Points out;
+  out.reserve(cubes.size());
+  for (const auto& [key, cube] : cubes) {
+    out.push_back((cube.first / double(cube.second)).cast<float>());
+  }
+  return out;
 }
 
 PairMetrics evaluate_pair(const Correspondences& truth, const Eigen::Isometry3d& T_target_source,
@@ -165,21 +214,35 @@ PairMetrics evaluate_pair(const Correspondences& truth, const Eigen::Isometry3d&
   for (const auto& p : source_back) {
     aligned.push_back((T_target_source * p.cast<double>()).cast<float>());
   }
-  m.nn_rmse_mm = 1000.0 * nn_rmse_m(aligned, target_back);
+  const NnResidual full = nn_residual_m(aligned, target_back);
+  m.nn_rmse_mm = 1000.0 * full.rmse_m;
+  m.nn_rmse_x_mm = 1000.0 * full.x_m;
+  m.nn_rmse_y_mm = 1000.0 * full.y_m;
+  m.nn_rmse_z_mm = 1000.0 * full.z_m;
+  Points voxel_aligned = voxel_centroids(source_back, kPaperVoxelM);
+  for (auto& p : voxel_aligned) p = (T_target_source * p.cast<double>()).cast<float>();
+  const NnResidual voxel = nn_residual_m(voxel_aligned, voxel_centroids(target_back, kPaperVoxelM));
+  m.nn_voxel_rmse_mm = 1000.0 * voxel.rmse_m;
+  m.nn_voxel_rmse_x_mm = 1000.0 * voxel.x_m;
+  m.nn_voxel_rmse_y_mm = 1000.0 * voxel.y_m;
+  m.nn_voxel_rmse_z_mm = 1000.0 * voxel.z_m;
   if (truth.size() < 3) {
     m.rmse_mm = m.rmse_x_mm = m.rmse_y_mm = m.rmse_z_mm = kNaN;
+    m.rmse_normal_mm = m.rmse_tangential_mm = kNaN;
     m.floor_rmse_mm = m.rot_err_deg = m.trans_err_mm = kNaN;
     return m;
   }
   const Eigen::Matrix3d R_chair_camera = T_chair_camera.linear();
   Eigen::Vector3d axis_sum = Eigen::Vector3d::Zero();
   const Eigen::Isometry3d T_best = best_rigid_transform(truth.source, truth.target);
-  double floor_sum = 0.0;
+  double floor_sum = 0.0, normal_sum = 0.0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  const bool has_normals = truth.normal.size() == truth.size();
   for (std::size_t k = 0; k < truth.size(); ++k) {
-    const Eigen::Vector3d error_chair =
-        R_chair_camera * (T_target_source * truth.source[k] - truth.target[k]);
+    const Eigen::Vector3d error = T_target_source * truth.source[k] - truth.target[k];
+    const Eigen::Vector3d error_chair = R_chair_camera * error;
     axis_sum += error_chair.cwiseAbs2();
+    if (has_normals) normal_sum += std::pow(error.dot(truth.normal[k]), 2);
     floor_sum += (T_best * truth.source[k] - truth.target[k]).squaredNorm();
     centroid += truth.source[k];
   }
@@ -189,6 +252,12 @@ PairMetrics evaluate_pair(const Correspondences& truth, const Eigen::Isometry3d&
   m.rmse_y_mm = 1000.0 * rms(axis_sum.y(), truth.size());
   m.rmse_z_mm = 1000.0 * rms(axis_sum.z(), truth.size());
   m.floor_rmse_mm = 1000.0 * rms(floor_sum, truth.size());
+  if (has_normals) {
+    m.rmse_normal_mm = 1000.0 * rms(normal_sum, truth.size());
+    m.rmse_tangential_mm = 1000.0 * rms(std::max(0.0, axis_sum.sum() - normal_sum), truth.size());
+  } else {
+    m.rmse_normal_mm = m.rmse_tangential_mm = kNaN;
+  }
   const Eigen::Matrix3d R_delta = T_target_source.linear() * T_best.linear().transpose();
   m.rot_err_deg = Eigen::AngleAxisd(R_delta).angle() * 180.0 / M_PI;
   m.trans_err_mm = 1000.0 * (T_target_source * centroid - T_best * centroid).norm();

@@ -17,6 +17,7 @@ using Vectors = std::vector<Eigen::Vector3d>;
 struct Correspondences {
   Vectors source;  ///< s_k [m]
   Vectors target;  ///< s*_k [m]
+  Vectors normal;  ///< unit normal of the face on mesh j (the true skin normal at s*_k)
   std::size_t size() const { return source.size(); }
 };
 
@@ -36,6 +37,21 @@ Eigen::Isometry3d best_rigid_transform(const Vectors& from, const Vectors& to);
 /// (one direction, exact, kd-tree). NaN when either cloud is empty.
 double nn_rmse_m(const Points& query, const Points& reference);
 
+/// The same, also per axis of the points' frame: sqrt(mean d_x^2) ... with d = q - nearest
+/// (x^2 + y^2 + z^2 of the three adds up to the total's square). NaN when a cloud is empty.
+struct NnResidual {
+  double rmse_m, x_m, y_m, z_m;
+};
+NnResidual nn_residual_m(const Points& query, const Points& reference);
+
+/// One point per occupied cube of side `voxel_m` (cubes k * voxel_m <= p < (k + 1) * voxel_m
+/// per axis), the centroid of its points, in the order of the cubes' indices (deterministic).
+Points voxel_centroids(const Points& points, double voxel_m);
+
+/// The voxel of the paper's pipeline (Section 2.1: 10 mm voxel filtering before registration),
+/// where the paper's surface residual can be measured.
+constexpr double kPaperVoxelM = 0.01;
+
 struct PairMetrics {
   double rmse_mm = 0.0;    ///< sqrt(mean |T s_k - s*_k|^2)
   double rmse_x_mm = 0.0;  ///< the same per axis of the chair frame C
@@ -47,13 +63,23 @@ struct PairMetrics {
   /// independent of where the camera origin lies (a rotation error about a far-away origin
   /// would otherwise show up as translation).
   double trans_err_mm = 0.0;
+  /// Ground-truth error split along the true skin normal at s*_k and across it (the brush's
+  /// bristles and its head radius); rmse_normal^2 + rmse_tangential^2 = rmse^2.
+  double rmse_normal_mm = 0.0;
+  double rmse_tangential_mm = 0.0;
+  /// Surface residuals the paper could measure without ground truth, per axis of the CAMERA
+  /// frame: nearest neighbour from T * source_back to target_back at full resolution ...
   double nn_rmse_mm = 0.0;  ///< nn_rmse_m(T * source_back, target_back), in mm
-  int n_points = 0;         ///< correspondences used
+  double nn_rmse_x_mm = 0.0, nn_rmse_y_mm = 0.0, nn_rmse_z_mm = 0.0;
+  /// ... and between the kPaperVoxelM centroids of both (source voxelled, then moved by T).
+  double nn_voxel_rmse_mm = 0.0;
+  double nn_voxel_rmse_x_mm = 0.0, nn_voxel_rmse_y_mm = 0.0, nn_voxel_rmse_z_mm = 0.0;
+  int n_points = 0;  ///< correspondences used
 };
 
 /// Everything DESIGN.md defines for one estimate. Ground-truth fields are NaN when there are
 /// fewer than 3 correspondences (recorded data without ground truth); nn_rmse_mm is NaN when a
-/// cloud is empty.
+/// cloud is empty (the nn_* fields).
 PairMetrics evaluate_pair(const Correspondences& truth, const Eigen::Isometry3d& T_target_source,
                           const Eigen::Isometry3d& T_chair_camera, const Points& source_back,
                           const Points& target_back);

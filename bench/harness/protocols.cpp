@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <stdexcept>
+#include <utility>
 
 #include "bench/harness/scene_protocol.hpp"
 
@@ -31,10 +32,29 @@ void check_frames(const SequenceSource& sequence, int needed) {
   }
 }
 
-Correspondences truth_between(const SequenceSource& sequence, const PointTable& source_frame, int i,
-                              int j) {
-  if (!sequence.info().has_meshes || !source_frame.has_ground_truth()) return {};
-  return ground_truth_correspondences(source_frame, sequence.mesh(i), sequence.mesh(j));
+// The metric fields of a record (metrics.hpp), by key.
+using MetricField = std::pair<const char*, double PairMetrics::*>;
+const std::vector<MetricField>& metric_fields() {
+  static const std::vector<MetricField> fields = {
+      {"rmse_mm", &PairMetrics::rmse_mm},
+      {"rmse_x_mm", &PairMetrics::rmse_x_mm},
+      {"rmse_y_mm", &PairMetrics::rmse_y_mm},
+      {"rmse_z_mm", &PairMetrics::rmse_z_mm},
+      {"floor_rmse_mm", &PairMetrics::floor_rmse_mm},
+      {"rot_err_deg", &PairMetrics::rot_err_deg},
+      {"trans_err_mm", &PairMetrics::trans_err_mm},
+      {"nn_rmse_mm", &PairMetrics::nn_rmse_mm},
+      {"rmse_normal_mm", &PairMetrics::rmse_normal_mm},
+      {"rmse_tangential_mm", &PairMetrics::rmse_tangential_mm},
+      {"nn_rmse_x_mm", &PairMetrics::nn_rmse_x_mm},
+      {"nn_rmse_y_mm", &PairMetrics::nn_rmse_y_mm},
+      {"nn_rmse_z_mm", &PairMetrics::nn_rmse_z_mm},
+      {"nn_voxel_rmse_mm", &PairMetrics::nn_voxel_rmse_mm},
+      {"nn_voxel_rmse_x_mm", &PairMetrics::nn_voxel_rmse_x_mm},
+      {"nn_voxel_rmse_y_mm", &PairMetrics::nn_voxel_rmse_y_mm},
+      {"nn_voxel_rmse_z_mm", &PairMetrics::nn_voxel_rmse_z_mm},
+  };
+  return fields;
 }
 
 // The fields of a record that come from one registration.
@@ -56,13 +76,27 @@ void put_failure(json& record, const std::string& status) {
   record["runtime_s"] = nullptr;
   record["cpu_s"] = nullptr;
   record["stages_s"] = nullptr;
-  for (const char* key : {"rmse_mm", "rmse_x_mm", "rmse_y_mm", "rmse_z_mm", "floor_rmse_mm",
-                          "rot_err_deg", "trans_err_mm", "nn_rmse_mm"}) {
-    record[key] = nullptr;
-  }
+  for (const auto& [key, field] : metric_fields()) record[key] = nullptr;
 }
 
 }  // namespace
+
+Correspondences truth_between(const SequenceSource& sequence, const PointTable& source_frame, int i,
+                              int j) {
+  if (!sequence.info().has_meshes || !source_frame.has_ground_truth()) return {};
+  return ground_truth_correspondences(source_frame, sequence.mesh(i), sequence.mesh(j));
+}
+
+// Without ground truth the oracle has no answer and says so.
+void give_truth(BaselineBackend* baseline, const Correspondences& truth,
+                const Eigen::Isometry3d& before) {
+  if (baseline == nullptr || !baseline->needs_truth()) return;
+  if (truth.size() < 3) {
+    baseline->set_truth(Eigen::Isometry3d::Identity(), false);
+    return;
+  }
+  baseline->set_truth(best_rigid_transform(truth.source, truth.target) * before.inverse());
+}
 
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
@@ -140,14 +174,7 @@ json stages_json(const StageTimes& s, double runtime_s) {
 }
 
 void put_metrics(json& record, const PairMetrics& m) {
-  record["rmse_mm"] = number_or_null(m.rmse_mm);
-  record["rmse_x_mm"] = number_or_null(m.rmse_x_mm);
-  record["rmse_y_mm"] = number_or_null(m.rmse_y_mm);
-  record["rmse_z_mm"] = number_or_null(m.rmse_z_mm);
-  record["floor_rmse_mm"] = number_or_null(m.floor_rmse_mm);
-  record["rot_err_deg"] = number_or_null(m.rot_err_deg);
-  record["trans_err_mm"] = number_or_null(m.trans_err_mm);
-  record["nn_rmse_mm"] = number_or_null(m.nn_rmse_mm);
+  for (const auto& [key, field] : metric_fields()) record[key] = number_or_null(m.*field);
   record["n_points"] = m.n_points;
 }
 
@@ -163,6 +190,7 @@ std::vector<json> run_pair(const ProtocolContext& c) {
   const Cloud source = input_cloud(source_frame), target = input_cloud(target_frame);
   const Correspondences truth = truth_between(c.sequence, source_frame, i, j);
   const Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
+  give_truth(c.baseline, truth);
 
   std::vector<json> records;
   for (int w = 0; w < c.warmup; ++w) {
@@ -220,6 +248,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
   std::vector<json> records;
   for (int w = 0; w < c.warmup; ++w) {
     if (c.stop_requested()) return records;
+    give_truth(c.baseline, truth[1]);
     timed_align(c.backend, clouds[0], clouds[1], Eigen::Isometry3d::Identity());
     c.tick("warm-up");
   }
@@ -235,6 +264,8 @@ std::vector<json> run_track(const ProtocolContext& c) {
     int failed = 0;
     for (std::size_t k = 1; k <= last; ++k) {
       if (c.stop_requested()) return records;  // a half track is no result
+      // The oracle's step lands the chain on the best rigid transform of frame 0 -> k.
+      give_truth(c.baseline, truth[k], T_k_0);
       const TimedAlign run = timed_align(c.backend, clouds[k - 1], clouds[k], guess);
       Eigen::Isometry3d increment = guess;
       if (run.ok) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "algorithms/registration/backend.hpp"
+#include "bench/harness/baselines.hpp"
 #include "bench/harness/metrics.hpp"
 #include "bench/harness/suite.hpp"
 #include "datasets/sequence/sequence.hpp"
@@ -24,6 +25,11 @@ struct ProtocolContext {
   std::function<bool()> stop_requested;  ///< checked between runs
   std::function<void(const std::string& what)> tick;  ///< after each run, warm-up or timed
   std::string out_dir;  ///< the run's output folder (figures go to out_dir/images), or ""
+  /// The backend again when it is a baseline (baselines.hpp), else null: the rigid oracle is
+  /// handed the ground-truth transform before each align().
+  BaselineBackend* baseline = nullptr;
+  /// The scene pipeline's settings for this cell: the suite's, then the sequence's over them.
+  Overrides pipeline;
 };
 
 using ProtocolFn = std::vector<nlohmann::json> (*)(const ProtocolContext&);
@@ -54,6 +60,15 @@ struct TimedAlign {
   double runtime_s = 0.0;  ///< wall time of the align() call
   double cpu_s = 0.0;      ///< CPU time of the process (all threads) during it
 };
+/// Ground-truth correspondences of frame i (read as `source_frame`) onto frame j; empty when
+/// the sequence has no meshes or the frame no labels.
+Correspondences truth_between(const SequenceSource& sequence, const PointTable& source_frame, int i,
+                              int j);
+/// Hands the rigid oracle (when `baseline` is one) the transform that takes a chain standing at
+/// `before` (= T_{i,0}) onto the best rigid transform of `truth` (frame 0 -> j).
+void give_truth(BaselineBackend* baseline, const Correspondences& truth,
+                const Eigen::Isometry3d& before = Eigen::Isometry3d::Identity());
+
 /// One align() call timed with a steady clock; an exception becomes ok = false.
 TimedAlign timed_align(Backend& backend, const Cloud& source, const Cloud& target,
                        const Eigen::Isometry3d& T_guess);

@@ -9,9 +9,18 @@ namespace bathbench::harness {
 std::vector<Cell> build_matrix(const Suite& suite) {
   std::vector<Cell> cells;
   int index = 0;
+  // A sequence that names its protocols has no cells of the others (indices stay on the grid).
+  const auto runs_protocol = [&](int s, const std::string& protocol) {
+    const auto& only = suite.sequences[s].protocols;
+    return only.empty() || std::find(only.begin(), only.end(), protocol) != only.end();
+  };
   for (int s = 0; s < static_cast<int>(suite.sequences.size()); ++s) {
     for (const auto& protocol : suite.protocols) {
       const auto only = suite.protocol_variants.find(protocol);
+      if (!runs_protocol(s, protocol)) {
+        index += static_cast<int>(suite.variants.size());
+        continue;
+      }
       for (int v = 0; v < static_cast<int>(suite.variants.size()); ++v, ++index) {
         if (only != suite.protocol_variants.end() &&
             std::find(only->second.begin(), only->second.end(), suite.variants[v].variant) ==
@@ -19,6 +28,13 @@ std::vector<Cell> build_matrix(const Suite& suite) {
           continue;
         }
         cells.push_back({index, s, v, protocol});
+      }
+    }
+  }
+  for (int s = 0; s < static_cast<int>(suite.sequences.size()); ++s) {
+    for (const auto& protocol : suite.protocols) {
+      for (int b = 0; b < static_cast<int>(suite.baselines.size()); ++b, ++index) {
+        if (runs_protocol(s, protocol)) cells.push_back({index, s, b, protocol, true});
       }
     }
   }

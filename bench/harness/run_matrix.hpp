@@ -12,14 +12,17 @@ namespace bathbench::harness {
 struct Cell {
   int index = 0;     ///< position in the whole matrix (stable across shards)
   int sequence = 0;  ///< into Suite::sequences
-  int variant = 0;   ///< into Suite::variants
+  int variant = 0;   ///< into Suite::variants, or into Suite::baselines when baseline
   std::string protocol;
+  bool baseline = false;
 };
 
 /// Sequence-major, then protocol, then variant (so one sequence is generated once per process).
 /// A cell's index is its place in the full sequence x protocol x variant grid even where
 /// protocol_variants leaves cells out, so `--shard K/N` with N = the number of variants runs
 /// one variant per process (K-th variant), whatever the suite leaves out.
+/// The baselines' cells follow the whole grid (sequence, protocol, baseline), so that the
+/// variants' cells keep their indices whatever the suite's baselines are.
 std::vector<Cell> build_matrix(const Suite& suite);
 
 struct Shard {

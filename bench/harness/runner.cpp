@@ -10,6 +10,7 @@
 
 #include "algorithms/registration/registry.hpp"
 #include "bench/gate/calibration.hpp"
+#include "bench/harness/baselines.hpp"
 #include "bench/harness/meta.hpp"
 #include "bench/harness/progress.hpp"
 #include "bench/harness/protocols.hpp"
@@ -78,6 +79,12 @@ json base_record(const Cell& cell, const SequenceSpec& spec, const SequenceSourc
 
 }  // namespace
 
+VariantSpec variant_of(const Suite& suite, const Cell& cell) {
+  if (!cell.baseline) return suite.variants.at(cell.variant);
+  const std::string& name = suite.baselines.at(cell.variant);
+  return {name, name, {}};
+}
+
 void check_suite(const Suite& suite) {
   for (const auto& protocol : suite.protocols) {
     try {
@@ -142,13 +149,15 @@ RunOutcome run_suite(const Suite& suite, const RunOptions& options, const Sequen
       break;
     }
     const SequenceSpec& spec = suite.sequences[cell.sequence];
-    const VariantSpec& variant = suite.variants[cell.variant];
+    const VariantSpec variant = variant_of(suite, cell);
     if (cell.sequence != open_index) {
       progress.set_task("opening " + spec.label());
       sequence = open(spec);
       open_index = cell.sequence;
     }
-    std::unique_ptr<Backend> backend = configured_backend(suite, variant);
+    std::unique_ptr<Backend> backend = cell.baseline
+                                           ? std::make_unique<BaselineBackend>(variant.backend)
+                                           : configured_backend(suite, variant);
     progress.set_task(variant.variant + " | " + spec.label() + " | " + cell.protocol);
     ProtocolContext context{*sequence,
                             *backend,
@@ -158,7 +167,11 @@ RunOutcome run_suite(const Suite& suite, const RunOptions& options, const Sequen
                             base_record(cell, spec, *sequence, variant, *backend, suite.threads),
                             options.stop_requested,
                             [&](const std::string& what) { progress.tick(what); },
-                            options.out_dir};
+                            options.out_dir,
+                            dynamic_cast<BaselineBackend*>(backend.get()),
+                            suite.pipeline};
+    for (const auto& [key, value] : spec.pipeline) context.pipeline[key] = value;
+    if (cell.baseline) context.base["baseline"] = true;
     for (auto& record : find_protocol(cell.protocol).run(context)) runs.push_back(record);
   }
   if (options.stop_requested()) outcome.interrupted = true;
@@ -170,6 +183,7 @@ RunOutcome run_suite(const Suite& suite, const RunOptions& options, const Sequen
   json variants = json::array();
   for (const auto& v : suite.variants) variants.push_back(v.variant);
   meta["variants"] = variants;
+  meta["baselines"] = suite.baselines;
   outcome.results = {{"format", kResultsFormat}, {"meta", meta}, {"runs", runs}};
   return outcome;
 }

@@ -31,6 +31,8 @@ struct RunOutcome {
 /// Checks before anything runs that every variant's backend exists and takes its settings and
 /// every protocol exists; throws std::invalid_argument naming the suite file and the variant.
 void check_suite(const Suite& suite);
+/// The variant a cell runs: the suite's variant, or for a baseline's cell {name, name, {}}.
+VariantSpec variant_of(const Suite& suite, const Cell& cell);
 
 /// Runs the shard's cells in matrix order. The thread count is suite.threads: OpenMP's default
 /// and every backend's `threads` setting (unless the variant sets it). Records come out sorted

@@ -1,5 +1,6 @@
 #include "bench/harness/scene_protocol.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "algorithms/pipeline/pipeline_settings.hpp"
@@ -23,6 +24,55 @@ void put_path_error(json& r, const PathError& e) {
   r["path_points_scored"] = e.n_points;
 }
 
+// Table 3 scores the frames after the reference only (frame 0's path is scored against its own
+// frame and always lies inside): the pooled error of those frames, the distribution of their
+// per-frame path RMSE and the worst frame.
+void put_scored_frames(json& r, const SceneRun& run) {
+  std::vector<PathError> scored;
+  std::vector<double> frame_rmse_mm;
+  json per_frame = json::array(), per_frame_normal = json::array(),
+       per_frame_tangential = json::array();
+  int worst = -1;
+  for (std::size_t k = 0; k < run.frames.size(); ++k) {
+    const SceneFrame& f = run.frames[k];
+    const bool has = f.has_path_error && f.path_error.n_points > 0;
+    per_frame.push_back(has ? json(f.path_error.rmse_m * 1e3) : json());
+    per_frame_normal.push_back(has ? json(f.path_error.normal_rmse_m * 1e3) : json());
+    per_frame_tangential.push_back(has ? json(f.path_error.tangential_rmse_m * 1e3) : json());
+    if (k == 0 || !has) continue;
+    scored.push_back(f.path_error);
+    if (frame_rmse_mm.empty() ||
+        f.path_error.rmse_m * 1e3 > *std::max_element(frame_rmse_mm.begin(), frame_rmse_mm.end())) {
+      worst = f.index;
+    }
+    frame_rmse_mm.push_back(f.path_error.rmse_m * 1e3);
+  }
+  r["frame_path_rmse_mm"] = per_frame;
+  r["frame_path_normal_rmse_mm"] = per_frame_normal;
+  r["frame_path_tangential_rmse_mm"] = per_frame_tangential;
+  r["scored_frames"] = scored.size();
+  if (scored.empty()) {
+    for (const char* key :
+         {"scored_path_rmse_mm", "scored_path_max_mm", "scored_path_normal_rmse_mm",
+          "scored_path_tangential_rmse_mm", "scored_path_within_tolerance",
+          "scored_frame_rmse_median_mm", "scored_frame_rmse_p95_mm", "scored_frame_rmse_max_mm",
+          "scored_worst_frame"}) {
+      r[key] = nullptr;
+    }
+    return;
+  }
+  const PathError pooled = pool_path_errors(scored);
+  r["scored_path_rmse_mm"] = pooled.rmse_m * 1e3;
+  r["scored_path_max_mm"] = pooled.max_m * 1e3;
+  r["scored_path_normal_rmse_mm"] = pooled.normal_rmse_m * 1e3;
+  r["scored_path_tangential_rmse_mm"] = pooled.tangential_rmse_m * 1e3;
+  r["scored_path_within_tolerance"] = pooled.within_share;
+  r["scored_frame_rmse_median_mm"] = median(frame_rmse_mm);
+  r["scored_frame_rmse_p95_mm"] = percentile(frame_rmse_mm, 0.95);
+  r["scored_frame_rmse_max_mm"] = *std::max_element(frame_rmse_mm.begin(), frame_rmse_mm.end());
+  r["scored_worst_frame"] = worst;
+}
+
 }  // namespace
 
 std::vector<json> run_scene(const ProtocolContext& c) {
@@ -31,17 +81,29 @@ std::vector<json> run_scene(const ProtocolContext& c) {
   // progress bar still counts the cell's warm-up and repeats.
   ScenePipelineSettings settings;  // the paper's pipeline with bathbench's defaults, bow path
   SettingsTable table = pipeline_settings_table(settings);
-  for (const auto& [key, value] : c.suite.pipeline) table.set(key, value);
+  for (const auto& [key, value] : c.pipeline) table.set(key, value);
   if (c.stop_requested()) return {};
   const auto start = std::chrono::steady_clock::now();
-  const SceneRun run = run_scene_pipeline(c.sequence, c.backend, settings);
+  // The rigid oracle answers each frame with the best rigid transform of frame 0's skin points
+  // onto that frame's (the chain then stands exactly on it, whichever frame is the reference).
+  BeforeRegistration oracle;
+  PointTable frame0;
+  if (c.baseline != nullptr && c.baseline->needs_truth()) {
+    frame0 = c.sequence.frame(0);
+    oracle = [&](int index, const Eigen::Isometry3d& T_total) {
+      const Eigen::Isometry3d before =
+          settings.dynamic.chain ? T_total : Eigen::Isometry3d::Identity();
+      give_truth(c.baseline, truth_between(c.sequence, frame0, 0, index), before);
+    };
+  }
+  const SceneRun run = run_scene_pipeline(c.sequence, c.backend, settings, {}, oracle);
   const double runtime_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   json record = c.base;
   record["repeat"] = 0;
   record["source_frame"] = run.frames.empty() ? 0 : run.frames.front().index;
   record["target_frame"] = run.frames.empty() ? 0 : run.frames.back().index;
-  record["pipeline"] = c.suite.pipeline;
+  record["pipeline"] = c.pipeline;
   record["path"] = path_pattern_name(settings.path.pattern);
   record["region"] = region_name(settings.path.region);
   record["status"] = run.status;
@@ -71,6 +133,7 @@ std::vector<json> run_scene(const ProtocolContext& c) {
   record["frame_path_within_tolerance"] = within;
   record["frame_path_normal_max_mm"] = normal_max;
   record["frame_flagged"] = flagged;
+  put_scored_frames(record, run);
   if (!c.out_dir.empty() && run.preset.ok) {
     const report::FigureLabel label{c.base.value("posture", ""), c.base.value("subject", ""),
                                     c.base.value("variant", ""), ""};

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "algorithms/pipeline/pipeline_settings.hpp"
+#include "bench/harness/baselines.hpp"
 #include "datasets/io/atomic_file.hpp"
 
 namespace bathbench::harness {
@@ -86,9 +87,10 @@ std::string SequenceSpec::label() const {
 
 Suite parse_suite(const json& j, const std::string& file, const std::string& out_dir) {
   const Reader r(file);
-  r.only_keys(j, "",
-              {"format", "name", "description", "repeats", "warmup", "threads", "protocols",
-               "sequences", "sequence_set", "variants", "track", "pipeline", "protocol_variants"});
+  r.only_keys(
+      j, "",
+      {"format", "name", "description", "repeats", "warmup", "threads", "protocols", "sequences",
+       "sequence_set", "variants", "track", "pipeline", "protocol_variants", "baselines"});
   Suite suite;
   suite.file = file;
   suite.content = j;
@@ -109,18 +111,21 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
       if (suite.track.max_frames == 1) r.fail("track.max_frames", "must be 0 (all) or >= 2");
     }
   }
-  if (j.contains("pipeline")) {
-    suite.pipeline = r.overrides(j["pipeline"], "pipeline");
+  // Pipeline settings (the suite's or a sequence's), checked by name and value.
+  const auto pipeline_of = [&](const json& value, const std::string& where) {
+    const Overrides out = r.overrides(value, where);
     ScenePipelineSettings settings;
     SettingsTable table = pipeline_settings_table(settings);
-    for (const auto& [key, value] : suite.pipeline) {
+    for (const auto& [key, text] : out) {
       try {
-        table.set(key, value);
+        table.set(key, text);
       } catch (const std::invalid_argument& e) {
-        r.fail("pipeline." + key, e.what());
+        r.fail(where + "." + key, e.what());
       }
     }
-  }
+    return out;
+  };
+  if (j.contains("pipeline")) suite.pipeline = pipeline_of(j["pipeline"], "pipeline");
 
   if (!j.contains("protocols") || !j["protocols"].is_array() || j["protocols"].empty()) {
     r.fail("protocols", "must be a non-empty array of protocol names");
@@ -146,6 +151,21 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
     }
   }
 
+  if (j.contains("baselines")) {
+    if (!j["baselines"].is_array()) r.fail("baselines", "must be an array of baseline names");
+    suite.baselines.clear();
+    for (std::size_t i = 0; i < j["baselines"].size(); ++i) {
+      const std::string key = "baselines[" + std::to_string(i) + "]";
+      const std::string name = r.text(j["baselines"][i], key);
+      if (!is_baseline(name)) r.fail(key, "'" + name + "' is not identity or rigid_oracle");
+      if (std::find(suite.baselines.begin(), suite.baselines.end(), name) !=
+          suite.baselines.end()) {
+        r.fail(key, "'" + name + "' appears twice");
+      }
+      suite.baselines.push_back(name);
+    }
+  }
+
   const fs::path suite_dir = fs::path(file).parent_path();
   Overrides common;
   if (j.contains("sequence_set")) common = r.overrides(j["sequence_set"], "sequence_set");
@@ -155,7 +175,23 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
   for (std::size_t i = 0; i < j["sequences"].size(); ++i) {
     const std::string key = "sequences[" + std::to_string(i) + "]";
     const json& s = j["sequences"][i];
-    r.only_keys(s, key, {"scenario", "set", "subjects", "folder", "relative_to"});
+    r.only_keys(s, key,
+                {"scenario", "set", "subjects", "folder", "relative_to", "protocols", "pipeline"});
+    SequenceSpec spec;
+    if (s.contains("pipeline")) spec.pipeline = pipeline_of(s["pipeline"], key + ".pipeline");
+    if (s.contains("protocols")) {
+      const json& p = s["protocols"];
+      if (!p.is_array() || p.empty()) r.fail(key + ".protocols", "must be a non-empty array");
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        const std::string name = r.text(p[k], key + ".protocols[" + std::to_string(k) + "]");
+        if (std::find(suite.protocols.begin(), suite.protocols.end(), name) ==
+            suite.protocols.end()) {
+          r.fail(key + ".protocols[" + std::to_string(k) + "]",
+                 "'" + name + "' is not one of the suite's protocols");
+        }
+        spec.protocols.push_back(name);
+      }
+    }
     if (s.contains("scenario") == s.contains("folder")) {
       r.fail(key, "needs exactly one of \"scenario\" and \"folder\"");
     }
@@ -166,7 +202,6 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
       const std::string base = s.contains("relative_to")
                                    ? r.text(s["relative_to"], key + ".relative_to")
                                    : std::string("suite");
-      SequenceSpec spec;
       if (base == "suite") {
         spec.folder = join_path(suite_dir, r.text(s["folder"], key + ".folder"));
       } else if (base == "out") {
@@ -178,7 +213,6 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
       continue;
     }
     if (s.contains("relative_to")) r.fail(key + ".relative_to", "only applies to a folder");
-    SequenceSpec spec;
     spec.scenario = join_path(suite_dir, r.text(s["scenario"], key + ".scenario"));
     spec.set = common;
     if (s.contains("set")) {

@@ -15,6 +15,10 @@ struct SequenceSpec {
   std::string scenario;  ///< scenario file (path as the run sees it), or ""
   Overrides set;         ///< scenario overrides (`generate --set key=value`)
   std::string folder;    ///< recorded folder, or ""
+  /// Only these protocols for this sequence ({} = the suite's); cell indices stay on the grid.
+  std::vector<std::string> protocols;
+  /// Scene pipeline settings for this sequence, over the suite's "pipeline".
+  Overrides pipeline;
   /// {"scenario": FILE, "set": {...}} or {"folder": DIR}: what a result record names.
   nlohmann::json to_json() const;
   std::string label() const;  ///< short, for the progress bar
@@ -50,6 +54,9 @@ struct Suite {
   /// Protocols run by some variants only, e.g. {"scene": ["paper"]}; a protocol not named here
   /// runs every variant. Checked against the variants by check_suite().
   std::map<std::string, std::vector<std::string>> protocol_variants;
+  /// The harness's baselines (bench/harness/baselines.hpp) run in every protocol after the
+  /// variants' cells: "baselines": ["identity", "rigid_oracle"] (the default), [] for none.
+  std::vector<std::string> baselines = {"identity", "rigid_oracle"};
   nlohmann::json content;  ///< the file as read (recorded in results.json meta)
 };
 

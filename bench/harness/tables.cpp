@@ -91,6 +91,7 @@ std::string csv_number(std::optional<double> value) {
 
 struct Column {
   std::string variant, backend, label;
+  bool baseline = false;  ///< a harness baseline (identity, rigid_oracle), no registration
 };
 
 // The records of one protocol, grouped as the tables need them.
@@ -109,7 +110,8 @@ View make_view(const json& results, const std::string& protocol) {
     const std::string posture = run.value("posture", "");
     if (std::none_of(view.columns.begin(), view.columns.end(),
                      [&](const Column& c) { return c.variant == variant; })) {
-      view.columns.push_back({variant, run.value("backend", variant), run.value("label", variant)});
+      view.columns.push_back({variant, run.value("backend", variant), run.value("label", variant),
+                              run.value("baseline", false)});
     }
     if (std::find(kPaperPostures.begin(), kPaperPostures.end(), posture) == kPaperPostures.end() &&
         std::find(others.begin(), others.end(), posture) == others.end()) {
@@ -204,13 +206,18 @@ bool has_protocol(const json& results, const std::string& protocol) {
 }
 
 Table runtime_table(const json& results) {
-  const View view = make_view(results, "pair");
+  View view = make_view(results, "pair");
+  // The baselines do no registration: their time says nothing (as in the gate's speed check).
+  view.columns.erase(std::remove_if(view.columns.begin(), view.columns.end(),
+                                    [](const Column& c) { return c.baseline; }),
+                     view.columns.end());
   std::ostringstream md, csv;
   md << "# Table 1: running time per registration (s)\n\n"
      << "Pair protocol (the first frame registered onto the last, ground-truth back points as "
         "input). Each cell: the median over all timed repeats of both subjects, [min–max] in s; "
         "`paper (s)` is the paper's Table 1 (i5-10500, PCL 1.8.1). Data generation and file "
-        "reading are outside the timed region.\n\n"
+        "reading are outside the timed region. The baselines (identity, rigid_oracle) do no "
+        "registration and are left out.\n\n"
      << meta_line(results) << "\n\n| posture |";
   csv << "posture,variant,backend,label,median_s,min_s,max_s,runs,failed,paper_s\n";
   for (const auto& c : view.columns) {
@@ -304,74 +311,92 @@ Table rmse_table(const json& results) {
   const View view = make_view(results, "pair");
   std::ostringstream md, csv;
   md << "# Table 2: registration error (mm)\n\n"
-     << "Pair protocol. RMSE over the ground-truth correspondences of the source's back points "
-        "(DESIGN.md, metrics); x/y/z per axis of the chair frame (X lateral, Y up, Z toward the "
-        "camera). Each value: the mean over subjects of the median over repeats, in mm. `rigid "
-        "floor`: the RMSE of the best rigid transform (Kabsch), below which no rigid "
-        "registration can go: the back deforms. `paper`: the paper's Table 2 (its algorithm "
-        "only).\n\n"
+     << "Pair protocol, the same registrations measured two ways. **Measurable without ground "
+        "truth** (as the paper could, filming people without markers): the nearest-neighbour "
+        "RMSE from the aligned source back to the target back, on the 10 mm voxel clouds of the "
+        "paper's pipeline (Section 2.1) and at full resolution; x/y/z per axis of the CAMERA "
+        "frame (x right, y down, z depth), squares adding up to the total. The paper's Table 2 "
+        "(its algorithm only) stands beside these columns. **Measurable only with ground truth** "
+        "(bathbench's synthetic sequences): the RMSE of every tracked skin point against where "
+        "it really went, split along the true skin normal and across it, and the rigid floor "
+        "(the best rigid transform, Kabsch; the back deforms, so no rigid registration goes "
+        "lower). Baselines: `identity` (no registration) and `rigid_oracle` (the floor's own "
+        "transform). Each value: the mean over subjects of the median over repeats, in mm.\n\n"
      << meta_line(results) << "\n\n"
-     << "| posture | backend | RMSE (mm) | x (mm) | y (mm) | z (mm) | rigid floor (mm) | gap to "
-        "floor (mm) | rot. err. (deg) | trans. err. (mm) | ok / runs | paper RMSE (mm) | paper x "
-        "(mm) | paper y (mm) | paper z (mm) |\n"
-     << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+     << "| posture | backend | NN 10 mm RMSE | x | y | z | paper RMSE | paper x | paper y | "
+        "paper z | NN full-res. RMSE | GT RMSE | GT normal | GT tangential | GT rigid floor | "
+        "GT gap to floor | ok / runs |\n"
+     << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   csv << "posture,variant,backend,label,rmse_mm,rmse_x_mm,rmse_y_mm,rmse_z_mm,floor_rmse_mm,"
          "gap_mm,rot_err_deg,trans_err_mm,nn_rmse_mm,ok,runs,paper_rmse_mm,paper_x_mm,"
-         "paper_y_mm,paper_z_mm\n";
-  const char* keys[] = {"rmse_mm",       "rmse_x_mm",   "rmse_y_mm",    "rmse_z_mm",
-                        "floor_rmse_mm", "rot_err_deg", "trans_err_mm", "nn_rmse_mm"};
+         "paper_y_mm,paper_z_mm,baseline,rmse_normal_mm,rmse_tangential_mm,nn_rmse_x_mm,"
+         "nn_rmse_y_mm,nn_rmse_z_mm,nn_voxel_rmse_mm,nn_voxel_rmse_x_mm,nn_voxel_rmse_y_mm,"
+         "nn_voxel_rmse_z_mm\n";
+  const std::vector<std::string> keys = {
+      "rmse_mm",           "rmse_x_mm",          "rmse_y_mm",          "rmse_z_mm",
+      "floor_rmse_mm",     "rot_err_deg",        "trans_err_mm",       "nn_rmse_mm",
+      "rmse_normal_mm",    "rmse_tangential_mm", "nn_rmse_x_mm",       "nn_rmse_y_mm",
+      "nn_rmse_z_mm",      "nn_voxel_rmse_mm",   "nn_voxel_rmse_x_mm", "nn_voxel_rmse_y_mm",
+      "nn_voxel_rmse_z_mm"};
+  const std::size_t kOldKeys = 8;  // the CSV's first columns, in their old order
   std::map<std::string, std::map<std::string, Values>> rows;  // variant -> key -> per posture
   const auto emit = [&](const std::string& posture, const Column& c,
-                        std::map<std::string, double> v, const std::string& counts, int ok, int n) {
+                        std::map<std::string, double> v, const std::string& counts, int ok, int n,
+                        bool baseline) {
     const double gap = v["rmse_mm"] - v["floor_rmse_mm"];
     std::optional<PaperRmse> paper;
     if (c.backend == "paper" && paper_rmse_mm().count(posture)) paper = paper_rmse_mm().at(posture);
+    const auto paper_cell = [&](double PaperRmse::*field) {
+      return paper ? fixed((*paper).*field, 2) : std::string();
+    };
     md << "| " << (posture == "average" ? "**average**" : posture_title(posture)) << " | "
-       << column_title(c) << " | " << fixed(v["rmse_mm"], 2) << " | " << fixed(v["rmse_x_mm"], 2)
-       << " | " << fixed(v["rmse_y_mm"], 2) << " | " << fixed(v["rmse_z_mm"], 2) << " | "
-       << fixed(v["floor_rmse_mm"], 2) << " | " << fixed(gap, 2) << " | "
-       << fixed(v["rot_err_deg"], 2) << " | " << fixed(v["trans_err_mm"], 2) << " | " << counts
-       << " | ";
-    if (paper) {
-      md << fixed(paper->rmse, 2) << " | " << fixed(paper->x, 2) << " | " << fixed(paper->y, 2)
-         << " | " << fixed(paper->z, 2) << " |\n";
-    } else {
-      md << " | | | |\n";
-    }
+       << column_title(c) << " | " << fixed(v["nn_voxel_rmse_mm"], 2) << " | "
+       << fixed(v["nn_voxel_rmse_x_mm"], 2) << " | " << fixed(v["nn_voxel_rmse_y_mm"], 2) << " | "
+       << fixed(v["nn_voxel_rmse_z_mm"], 2) << " | " << paper_cell(&PaperRmse::rmse) << " | "
+       << paper_cell(&PaperRmse::x) << " | " << paper_cell(&PaperRmse::y) << " | "
+       << paper_cell(&PaperRmse::z) << " | " << fixed(v["nn_rmse_mm"], 2) << " | "
+       << fixed(v["rmse_mm"], 2) << " | " << fixed(v["rmse_normal_mm"], 2) << " | "
+       << fixed(v["rmse_tangential_mm"], 2) << " | " << fixed(v["floor_rmse_mm"], 2) << " | "
+       << fixed(gap, 2) << " | " << counts << " |\n";
     csv << posture << "," << c.variant << "," << c.backend << ",\"" << c.label << "\"";
-    for (const char* key : keys) {
-      csv << "," << csv_number(v[key]);
-      if (std::string(key) == "floor_rmse_mm") csv << "," << csv_number(gap);
+    for (std::size_t k = 0; k < kOldKeys; ++k) {
+      csv << "," << csv_number(v[keys[k]]);
+      if (keys[k] == "floor_rmse_mm") csv << "," << csv_number(gap);
     }
     csv << "," << (ok >= 0 ? std::to_string(ok) : "") << "," << (n >= 0 ? std::to_string(n) : "")
         << "," << (paper ? csv_number(paper->rmse) : "") << ","
         << (paper ? csv_number(paper->x) : "") << "," << (paper ? csv_number(paper->y) : "") << ","
-        << (paper ? csv_number(paper->z) : "") << "\n";
+        << (paper ? csv_number(paper->z) : "") << "," << (baseline ? "true" : "false");
+    for (std::size_t k = kOldKeys; k < keys.size(); ++k) csv << "," << csv_number(v[keys[k]]);
+    csv << "\n";
   };
   for (const auto& posture : view.postures) {
     for (const auto& c : view.columns) {
       const auto it = view.cells.find({posture, c.variant});
       if (it == view.cells.end()) continue;
       std::map<std::string, double> v;
-      for (const char* key : keys) {
+      for (const auto& key : keys) {
         v[key] = per_sequence_mean(it->second, key);
         if (std::isfinite(v[key])) rows[c.variant][key].push_back(v[key]);
       }
       const int ok = count_ok(it->second), n = static_cast<int>(it->second.size());
-      emit(posture, c, v, std::to_string(ok) + " / " + std::to_string(n), ok, n);
+      emit(posture, c, v, std::to_string(ok) + " / " + std::to_string(n), ok, n, c.baseline);
     }
   }
   for (const auto& c : view.columns) {
     std::map<std::string, double> v;
-    for (const char* key : keys) {
+    for (const auto& key : keys) {
       const Values& per_posture = rows[c.variant][key];
       v[key] = per_posture.empty() ? NAN : mean(per_posture);
     }
-    emit("average", c, v, "", -1, -1);
+    emit("average", c, v, "", -1, -1, c.baseline);
   }
   md << "\nThe average rows are the means of the posture rows, as in the paper. The paper's "
         "conclusion quotes other per-axis means (2.64 / 2.61 / 5.17 mm) than its Table 2; the "
-        "table's are shown.\n";
+        "table's are shown. The paper does not say how its RMSE was computed; with no ground "
+        "truth of real skin, a surface residual like the NN columns is what it could measure. "
+        "The CSV also has the ground-truth error per chair axis, the rotation and translation "
+        "errors.\n";
   return {md.str(), csv.str()};
 }
 
@@ -417,17 +442,26 @@ Table path_table(const json& results) {
   std::ostringstream md, csv;
   md << "# Table 3: path error of the paper's pipeline (scene protocol)\n\n"
      << "Preprocessing, back segmentation and the bow path on the first frame, each visited frame "
-        "registered onto the previous one and the path moved with it (Section 3.3). Errors of "
-        "the moved path against where its skin points really went, pooled over the frames, in "
-        "mm; the brush tolerance is 12 mm along the skin normal (bristles) and 37.5 mm "
-        "tangential (brush head radius). Each value: the mean over subjects.\n\n"
+        "registered onto the previous one and the path moved with it (Section 3.3). Scored on "
+        "the frames AFTER the reference frame only (frame 0's path is scored against its own "
+        "frame and always lies inside): errors of the moved path against where its skin points "
+        "really went, in mm, pooled over those frames (path RMSE, normal and tangential RMSE, "
+        "maximum, the share of path points within the brush tolerance of 12 mm along the skin "
+        "normal and 37.5 mm across it), and the distribution of the per-frame path RMSE over "
+        "the frames (median, 95th percentile, max; the worst frame per subject). Baselines: "
+        "`identity` (the path never moves) and `rigid_oracle` (the path moved by the best rigid "
+        "transform of the skin each frame). Each value: the mean over subjects.\n\n"
      << meta_line(results) << "\n\n"
-     << "| posture | backend | frames | seg. IoU | path RMSE (mm) | max (mm) | normal max (mm) | "
-        "tangential max (mm) | within tolerance (%) | flagged frames | ok / runs |\n"
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+     << "| posture | backend | scored frames | seg. IoU | path RMSE (mm) | frame RMSE median "
+        "(mm) | p95 (mm) | max (mm) | worst frame | normal RMSE (mm) | tangential RMSE (mm) | "
+        "point max (mm) | within tolerance (%) | flagged frames | ok / runs |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   csv << "posture,variant,backend,label,frames,seg_iou,path_rmse_mm,path_max_mm,"
          "path_normal_max_mm,path_tangential_max_mm,path_within_tolerance,frames_flagged,ok,"
-         "runs\n";
+         "runs,baseline,scored_frames,scored_path_rmse_mm,scored_frame_rmse_median_mm,"
+         "scored_frame_rmse_p95_mm,scored_frame_rmse_max_mm,scored_path_normal_rmse_mm,"
+         "scored_path_tangential_rmse_mm,scored_path_max_mm,scored_path_within_tolerance,"
+         "worst_frames\n";
   const char* keys[] = {"seg_iou",
                         "path_rmse_mm",
                         "path_max_mm",
@@ -435,25 +469,48 @@ Table path_table(const json& results) {
                         "path_tangential_max_mm",
                         "path_within_tolerance",
                         "frames_flagged"};
+  const char* scored_keys[] = {"scored_frames",
+                               "scored_path_rmse_mm",
+                               "scored_frame_rmse_median_mm",
+                               "scored_frame_rmse_p95_mm",
+                               "scored_frame_rmse_max_mm",
+                               "scored_path_normal_rmse_mm",
+                               "scored_path_tangential_rmse_mm",
+                               "scored_path_max_mm",
+                               "scored_path_within_tolerance"};
   for (const auto& posture : view.postures) {
     for (const auto& c : view.columns) {
       const auto it = view.cells.find({posture, c.variant});
       if (it == view.cells.end()) continue;
       const auto& runs = it->second;
-      double v[7];
+      double v[7], w[9];
       for (int k = 0; k < 7; ++k) v[k] = per_sequence_mean(runs, keys[k]);
+      for (int k = 0; k < 9; ++k) w[k] = per_sequence_mean(runs, scored_keys[k]);
       const double frames = per_sequence_mean(runs, "frames");
+      std::string worst;  // per subject, in the records' order
+      for (const json* r : runs) {
+        const json f = r->value("scored_worst_frame", json());
+        if (!f.is_number()) continue;
+        worst += (worst.empty() ? "" : " / ") + r->value("subject", std::string()) +
+                 (r->value("subject", std::string()).empty() ? "" : ": ") + f.dump();
+      }
       const int ok = count_ok(runs);
-      md << "| " << posture_title(posture) << " | " << column_title(c) << " | " << fixed(frames, 0)
-         << " | " << fixed(v[0], 3) << " | " << fixed(v[1], 2) << " | " << fixed(v[2], 2) << " | "
-         << fixed(v[3], 2) << " | " << fixed(v[4], 2) << " | " << fixed(100.0 * v[5], 1) << " | "
-         << fixed(v[6], 1) << " | " << ok << " / " << runs.size() << " |\n";
+      md << "| " << posture_title(posture) << " | " << column_title(c) << " | " << fixed(w[0], 0)
+         << " | " << fixed(v[0], 3) << " | " << fixed(w[1], 2) << " | " << fixed(w[2], 2) << " | "
+         << fixed(w[3], 2) << " | " << fixed(w[4], 2) << " | " << (worst.empty() ? "–" : worst)
+         << " | " << fixed(w[5], 2) << " | " << fixed(w[6], 2) << " | " << fixed(w[7], 2) << " | "
+         << fixed(100.0 * w[8], 1) << " | " << fixed(v[6], 1) << " | " << ok << " / " << runs.size()
+         << " |\n";
       csv << posture << "," << c.variant << "," << c.backend << ",\"" << c.label << "\","
           << csv_number(frames);
       for (double x : v) csv << "," << csv_number(x);
-      csv << "," << ok << "," << runs.size() << "\n";
+      csv << "," << ok << "," << runs.size() << "," << (c.baseline ? "true" : "false");
+      for (double x : w) csv << "," << csv_number(x);
+      csv << ",\"" << worst << "\"\n";
     }
   }
+  md << "\nThe CSV also has the pooled figures over every visited frame, frame 0 included "
+        "(path_*), as earlier versions of this table reported them.\n";
   return {md.str(), csv.str()};
 }
 

@@ -79,6 +79,40 @@ TEST(GateCli, ExitCodes) {
   EXPECT_EQ(run("--baseline " + a).exit_code, 2);  // --current missing
 }
 
+// The gate's exit code when a tracking path's within-tolerance share on the frames after the
+// reference falls from ~100 % to 35 % (issue 13's arch regression): 1.
+TEST(GateCli, ScenePathShareFallingFailsWithExitCodeOne) {
+  json baseline = make_results();
+  json scene = json::array();
+  for (const json& run : baseline["runs"]) {
+    if (run["protocol"] != "pair") continue;
+    json r = run;
+    r["protocol"] = "scene";
+    r["cell"] = r["cell"].get<int>() + 100;
+    r["path_rmse_mm"] = 9.7;
+    r["path_normal_max_mm"] = 8.0;
+    r["path_tangential_max_mm"] = 20.0;
+    r["path_within_tolerance"] = 0.9996;
+    r["scored_path_within_tolerance"] = 0.9996;
+    r["scored_path_rmse_mm"] = 9.7;
+    r["seg_iou"] = 0.8;
+    scene.push_back(r);
+  }
+  for (const json& r : scene) baseline["runs"].push_back(r);
+  const std::string good = write("scene_good.json", baseline);
+  EXPECT_EQ(run("--baseline " + good + " --current " + good).exit_code, 0);
+  json bad = baseline;
+  for (json& r : bad["runs"]) {
+    if (r["protocol"] == "scene" && r["variant"] == "paper") {
+      r["scored_path_within_tolerance"] = 0.352;
+      r["path_within_tolerance"] = 0.352;
+    }
+  }
+  const Outcome failed = run("--baseline " + good + " --current " + write("scene_bad.json", bad));
+  EXPECT_EQ(failed.exit_code, 1) << failed.output;
+  EXPECT_NE(failed.output.find("scored_path_within_tolerance"), std::string::npos) << failed.output;
+}
+
 TEST(GateCli, JsonFormat) {
   const std::string a = write("a.json", make_results());
   const Outcome out = run("--baseline " + a + " --current " + a + " --format json");

@@ -104,6 +104,54 @@ TEST(GateCompare, SceneWithinShareDropAndPathErrorAreRegressions) {
   EXPECT_EQ(c.regressions(), 1);
 }
 
+// A tracking path falling from ~100 % to 35 % within tolerance on the frames after the
+// reference (the arch regression of issue 13) fails the gate, and so does its RMSE.
+TEST(GateCompare, ScoredPathShareFallingToAThirdIsARegression) {
+  json baseline = with_scene_cells(make_results());
+  edit_cell(baseline, "paper", "tilt", "scene", [](json& r) {
+    r["scored_path_within_tolerance"] = 0.9996;
+    r["scored_path_rmse_mm"] = 9.7;
+  });
+  EXPECT_EQ(compare(baseline, baseline).regressions(), 0);
+  json current = baseline;
+  edit_cell(current, "paper", "tilt", "scene", [](json& r) {
+    r["scored_path_within_tolerance"] = 0.352;
+    r["scored_path_rmse_mm"] = 50.8;
+  });
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(row_of(c, "paper", "tilt", "scene", "scored_path_within_tolerance").verdict,
+            Verdict::kRegressed);
+  EXPECT_EQ(row_of(c, "paper", "tilt", "scene", "scored_path_rmse_mm").verdict,
+            Verdict::kRegressed);
+  EXPECT_EQ(c.regressions(), 2);
+}
+
+// The harness's baselines (no registration) get no speed verdict, however their time moves.
+TEST(GateCompare, BaselineCellsAreKeptOutOfTheSpeedCheck) {
+  json baseline = make_results();
+  json extra = json::array();
+  for (const json& run : baseline["runs"]) {
+    if (run["variant"] != "icp") continue;
+    json r = run;
+    r["variant"] = r["backend"] = "identity";
+    r["baseline"] = true;
+    r["cell"] = r["cell"].get<int>() + 1000;
+    extra.push_back(r);
+  }
+  for (const json& r : extra) baseline["runs"].push_back(r);
+  json current = baseline;
+  edit_cell(current, "identity", "tilt", "pair",
+            [](json& r) { r["runtime_s"] = r["runtime_s"].get<double>() * 50.0; });
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(c.regressions(), 0);
+  EXPECT_EQ(row_of(c, "identity", "tilt", "pair", "runtime_s").verdict, Verdict::kInfo);
+  EXPECT_THROW(row_of(c, "identity", "tilt", "pair", "speed_ratio"), std::runtime_error);
+  // The same slow-down on a variant is judged.
+  edit_cell(current, "paper", "tilt", "pair",
+            [](json& r) { r["runtime_s"] = r["runtime_s"].get<double>() * 50.0; });
+  EXPECT_GE(compare(baseline, current).regressions(), 1);
+}
+
 TEST(GateCompare, RmseFiftyPercentWorseFails) {
   const json baseline = make_results();
   json current = baseline;

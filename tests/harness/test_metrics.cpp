@@ -2,6 +2,7 @@
 // nearest-neighbour oracle, and the Kabsch floor on rigid and non-rigid correspondences.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -13,6 +14,12 @@ namespace {
 Correspondences four_points() {
   Correspondences c;
   c.source = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  return c;
+}
+
+Correspondences four_points_moved() {
+  Correspondences c = four_points();
+  for (const auto& s : c.source) c.target.push_back(s + Eigen::Vector3d(0.001, 0, 0));
   return c;
 }
 
@@ -182,6 +189,142 @@ TEST(Metrics, NearestNeighbourRmseMatchesBruteForce) {
   EXPECT_TRUE(std::isnan(nn_rmse_m({}, {{0, 0, 0}})));
   EXPECT_TRUE(std::isnan(nn_rmse_m({{0, 0, 0}}, {})));
   EXPECT_NEAR(nn_rmse_m({{0, 0, 0}}, {{0.003f, 0, 0.004f}}), 0.005, 1e-9);
+}
+
+// Brute force: per-axis residuals to the nearest reference point, and voxel centroids by a
+// linear scan over every point for each cube.
+Eigen::Vector3d brute_force_axis_rmse(const Points& query, const Points& reference) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& q : query) {
+    double best = INFINITY;
+    Eigen::Vector3d best_d = Eigen::Vector3d::Zero();
+    for (const auto& r : reference) {
+      const Eigen::Vector3d d = r.cast<double>() - q.cast<double>();
+      if (d.squaredNorm() < best) {
+        best = d.squaredNorm();
+        best_d = d;
+      }
+    }
+    sum += best_d.cwiseAbs2();
+  }
+  return (sum / double(query.size())).cwiseSqrt();
+}
+
+TEST(Metrics, PerAxisNearestNeighbourResidualMatchesBruteForce) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<float> u(-0.2f, 0.2f);
+  Points reference, query;
+  for (int k = 0; k < 2000; ++k) reference.emplace_back(u(rng), u(rng), 0.9f + 0.1f * u(rng));
+  for (int k = 0; k < 600; ++k) query.emplace_back(u(rng), u(rng), 0.9f + 0.1f * u(rng));
+  const NnResidual r = nn_residual_m(query, reference);
+  const Eigen::Vector3d axes = brute_force_axis_rmse(query, reference);
+  EXPECT_NEAR(r.x_m, axes.x(), 1e-12);
+  EXPECT_NEAR(r.y_m, axes.y(), 1e-12);
+  EXPECT_NEAR(r.z_m, axes.z(), 1e-12);
+  EXPECT_NEAR(r.rmse_m, brute_force_nn_rmse(query, reference), 1e-12);
+  // The axes add up to the total.
+  EXPECT_NEAR(r.rmse_m * r.rmse_m, r.x_m * r.x_m + r.y_m * r.y_m + r.z_m * r.z_m, 1e-15);
+  // By hand: one query 3 mm off in x and 4 mm in z from its only neighbour.
+  const NnResidual hand = nn_residual_m({{0, 0, 0}}, {{0.003f, 0, -0.004f}});
+  EXPECT_NEAR(hand.x_m, 0.003, 1e-9);
+  EXPECT_NEAR(hand.y_m, 0.0, 1e-12);
+  EXPECT_NEAR(hand.z_m, 0.004, 1e-9);
+  EXPECT_TRUE(std::isnan(nn_residual_m({}, reference).x_m));
+}
+
+TEST(Metrics, VoxelCentroidsMatchBruteForce) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<float> u(-0.05f, 0.05f);
+  Points points;
+  for (int k = 0; k < 3000; ++k) points.emplace_back(u(rng), u(rng), 0.9f + u(rng));
+  const double voxel = 0.01;
+  const Points centroids = voxel_centroids(points, voxel);
+  // Every cube of the 10 x 10 x 10 grid over the points holds some of 3000 points.
+  std::size_t occupied = 0;
+  for (int i = -5; i < 5; ++i) {
+    for (int j = -5; j < 5; ++j) {
+      for (int k = 85; k < 95; ++k) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        int n = 0;
+        for (const auto& p : points) {
+          if (std::floor(p.x() / voxel) == i && std::floor(p.y() / voxel) == j &&
+              std::floor(p.z() / voxel) == k) {
+            sum += p.cast<double>();
+            ++n;
+          }
+        }
+        if (n == 0) continue;
+        ++occupied;
+        const Eigen::Vector3f expected = (sum / n).cast<float>();
+        const bool found = std::any_of(centroids.begin(), centroids.end(), [&](const auto& c) {
+          return (c - expected).norm() < 1e-6f;
+        });
+        EXPECT_TRUE(found) << "cube " << i << " " << j << " " << k;
+      }
+    }
+  }
+  EXPECT_EQ(centroids.size(), occupied);
+  EXPECT_GT(occupied, 900u);
+  EXPECT_THROW(voxel_centroids(points, 0.0), std::invalid_argument);
+}
+
+// The voxel residual is measured between the 10 mm centroids of both clouds, the source's
+// moved by T: the same cloud moved by exactly T gives 0, the unmoved one the offset.
+TEST(Metrics, EvaluatePairVoxelResidualAndAxes) {
+  Points source;
+  for (int i = 0; i < 20; ++i) {
+    for (int j = 0; j < 20; ++j) source.emplace_back(0.0025f * i, 0.0025f * j, 1.0f);
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.0, 0.0, 0.002);
+  Points target;
+  for (const auto& p : source) target.push_back((T * p.cast<double>()).cast<float>());
+  const auto I = Eigen::Isometry3d::Identity();
+  const PairMetrics moved = evaluate_pair({}, T, I, source, target);
+  EXPECT_NEAR(moved.nn_voxel_rmse_mm, 0.0, 1e-3);
+  const PairMetrics still = evaluate_pair({}, I, I, source, target);
+  EXPECT_NEAR(still.nn_voxel_rmse_mm, 2.0, 1e-3);  // a 2 mm depth offset, all of it z
+  EXPECT_NEAR(still.nn_voxel_rmse_z_mm, 2.0, 1e-3);
+  EXPECT_NEAR(still.nn_voxel_rmse_x_mm, 0.0, 1e-3);
+  EXPECT_NEAR(still.nn_rmse_z_mm, 2.0, 1e-3);
+  EXPECT_NEAR(still.nn_rmse_y_mm, 0.0, 1e-3);
+}
+
+// The error split along the true skin normal: a plane z = 1 (normal z) moved by (3, 0, 4) mm
+// leaves 4 mm along the normal and 3 mm across it.
+TEST(Metrics, NormalAndTangentialSplitByHand) {
+  Mesh a;
+  a.vertices = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  a.triangles = {{0, 1, 2}};
+  Mesh b = a;
+  for (auto& v : b.vertices) v += Eigen::Vector3f(0.003f, 0, 0.004f);
+  PointTable frame;
+  frame.xyz = {{0.1f, 0.1f, 1}, {0.3f, 0.1f, 1}, {0.1f, 0.3f, 1}};
+  frame.label = {kLabelBack, kLabelBack, kLabelBack};
+  frame.face = {0, 0, 0};
+  frame.u = {0.1f, 0.3f, 0.1f};
+  frame.v = {0.1f, 0.1f, 0.3f};
+  frame.width = 3;
+  const Correspondences c = ground_truth_correspondences(frame, a, b);
+  ASSERT_EQ(c.normal.size(), 3u);
+  EXPECT_NEAR(std::abs(c.normal[0].z()), 1.0, 1e-9);
+  const auto I = Eigen::Isometry3d::Identity();
+  const PairMetrics m = evaluate_pair(c, I, I, {}, {});
+  EXPECT_NEAR(m.rmse_mm, 5.0, 1e-4);
+  EXPECT_NEAR(m.rmse_normal_mm, 4.0, 1e-4);
+  EXPECT_NEAR(m.rmse_tangential_mm, 3.0, 1e-4);
+  // A tilted face: normal (0, -1, 1)/sqrt(2); an error of (0, 0, 2) mm is sqrt(2) mm each way.
+  Mesh t;
+  t.vertices = {{0, 0, 1}, {1, 0, 1}, {0, 1, 2}};
+  t.triangles = {{0, 1, 2}};
+  Mesh t2 = t;
+  for (auto& v : t2.vertices) v += Eigen::Vector3f(0, 0, 0.002f);
+  const PairMetrics tilted =
+      evaluate_pair(ground_truth_correspondences(frame, t, t2), I, I, {}, {});
+  EXPECT_NEAR(tilted.rmse_normal_mm, std::sqrt(2.0), 1e-4);
+  EXPECT_NEAR(tilted.rmse_tangential_mm, std::sqrt(2.0), 1e-4);
+  // Hand-built correspondences without normals have no split.
+  EXPECT_TRUE(std::isnan(evaluate_pair(four_points_moved(), I, I, {}, {}).rmse_normal_mm));
 }
 
 TEST(Metrics, EvaluatePairAlignsTheSourceBeforeTheNearestNeighbours) {

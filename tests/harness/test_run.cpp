@@ -29,10 +29,12 @@ std::unique_ptr<SequenceSource> open_fake(const SequenceSpec& spec) {
   return std::make_unique<test::FakeSequence>(motion);
 }
 
+// Without the baselines unless asked for (`baselines`: a JSON array).
 Suite fake_suite(const std::string& sequences_json, const std::string& protocols = R"(["pair"])",
-                 int warmup = 0) {
+                 int warmup = 0, const std::string& baselines = "[]") {
   const std::string text = R"({"format": "bathbench.suite/1", "name": "fake", "repeats": 2, )"
-                           R"("variants": ["icp"], "warmup": )" +
+                           R"("baselines": )" +
+                           baselines + R"(, "variants": ["icp"], "warmup": )" +
                            std::to_string(warmup) + R"(, "protocols": )" + protocols +
                            R"(, "sequences": )" + sequences_json + "}";
   return parse_suite(json::parse(text), "fake_suite.json", "out");
@@ -125,6 +127,52 @@ TEST(Run, PairAndTrackRecordsCarryEveryField) {
   EXPECT_TRUE(track.contains("latency_p95_s"));
   EXPECT_NEAR(track.at("frame_rmse_mm").back().get<double>(), track.at("rmse_mm").get<double>(),
               1e-9);
+}
+
+// The baselines (baselines.hpp) run like variants after the grid: identity leaves the transform
+// at the identity, rigid_oracle lands on the floor in the pair and along the track; the
+// variants' records do not change.
+TEST(Run, BaselinesRunInEveryProtocolAndLandOnTheirDefinitions) {
+  const std::string sequences = R"([{"scenario": "fake", "set": {"frames": 4, "bend_mm": 4}}])";
+  const Suite with =
+      fake_suite(sequences, R"(["pair", "track"])", 0, R"(["identity", "rigid_oracle"])");
+  const Suite without = fake_suite(sequences, R"(["pair", "track"])");
+  const json runs = run_suite(with, quiet(), open_fake).results.at("runs");
+  const json plain = run_suite(without, quiet(), open_fake).results.at("runs");
+  ASSERT_EQ(runs.size(), 12u);  // (pair, track) x (icp, identity, rigid_oracle) x 2 repeats
+  ASSERT_EQ(plain.size(), 4u);
+  for (std::size_t k = 0; k < plain.size(); ++k) {  // the variant's cells come first, unchanged
+    EXPECT_EQ(without_times(runs[k]).dump(), without_times(plain[k]).dump());
+  }
+  int identities = 0, oracles = 0;
+  for (const json& r : runs) {
+    const std::string variant = r.at("variant");
+    if (variant == "icp") {
+      EXPECT_FALSE(r.contains("baseline"));
+      continue;
+    }
+    EXPECT_EQ(r.at("baseline"), true);
+    EXPECT_GE(r.at("cell").get<int>(), 2);  // 1 sequence x 2 protocols x 1 variant before them
+    EXPECT_EQ(r.at("status"), "ok");
+    const double floor_mm = r.at("floor_rmse_mm").get<double>();
+    EXPECT_GT(floor_mm, 0.5);  // the sheet bends
+    if (variant == "identity") {
+      ++identities;
+      const json I = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+      EXPECT_EQ(r.at("T_target_source"), I);
+      EXPECT_GT(r.at("rmse_mm").get<double>(), floor_mm + 1.0);  // the sheet also moved
+    } else {
+      ++oracles;
+      EXPECT_EQ(variant, "rigid_oracle");
+      EXPECT_NEAR(r.at("rmse_mm").get<double>(), floor_mm, 1e-6);
+      EXPECT_NEAR(r.at("trans_err_mm").get<double>(), 0.0, 1e-6);
+      if (r.at("protocol") == "track") {  // every chained frame on its own floor
+        for (const json& e : r.at("frame_rmse_mm")) EXPECT_TRUE(e.is_number());
+      }
+    }
+  }
+  EXPECT_EQ(identities, 4);
+  EXPECT_EQ(oracles, 4);
 }
 
 TEST(Run, SameInputsGiveTheSameBytesApartFromTimes) {

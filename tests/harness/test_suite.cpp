@@ -119,6 +119,30 @@ TEST(Suite, BadValuesAreErrorsNamingFileAndKey) {
   expect_error(j, "variants");
 }
 
+TEST(Suite, BaselinesDefaultToBothAndBadNamesAreErrors) {
+  EXPECT_EQ(parse_suite(minimal(), "s.json", "out").baselines,
+            (std::vector<std::string>{"identity", "rigid_oracle"}));
+  json none = minimal();
+  none["baselines"] = json::array();
+  EXPECT_TRUE(parse_suite(none, "s.json", "out").baselines.empty());
+  json bad = minimal();
+  bad["baselines"] = {"identity", "oracle"};
+  EXPECT_NE(error_of(bad).find("dir/my_suite.json: baselines[1]"), std::string::npos)
+      << error_of(bad);
+  bad["baselines"] = {"identity", "identity"};
+  EXPECT_NE(error_of(bad).find("appears twice"), std::string::npos) << error_of(bad);
+  bad["baselines"] = "identity";
+  EXPECT_NE(error_of(bad).find("baselines: must be an array"), std::string::npos);
+  // Their cells follow the grid: 2 sequences x 1 protocol x 2 variants, then 2 x 1 x 2.
+  const std::vector<Cell> cells = build_matrix(parse_suite(minimal(), "s.json", "out"));
+  ASSERT_EQ(cells.size(), 8u);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_EQ(cells[k].index, k);
+    EXPECT_EQ(cells[k].baseline, k >= 4);
+  }
+  EXPECT_EQ(variant_of(parse_suite(minimal(), "s.json", "out"), cells[5]).variant, "rigid_oracle");
+}
+
 TEST(Suite, UnknownBackendSettingOrProtocolFailsTheCheckBeforeAnyRun) {
   Suite s = parse_suite(minimal(), "dir/my_suite.json", "out");
   EXPECT_NO_THROW(check_suite(s));
@@ -165,7 +189,8 @@ TEST(Suite, ShippedSuitesParseAndNameExistingFilesAndBackends) {
   const Suite paper = load_suite(kSuites + "paper_tables.json", "out");
   EXPECT_EQ(paper.sequences.size(), 8u);  // 4 postures x 2 subjects
   EXPECT_EQ(paper.protocols, (std::vector<std::string>{"pair", "scene"}));
-  EXPECT_EQ(build_matrix(paper).size(), 32u);  // pair: 8 x 3 variants; scene: 8 x paper
+  // pair: 8 x 3 variants; scene: 8 x paper; then 8 x 2 protocols x 2 baselines
+  EXPECT_EQ(build_matrix(paper).size(), 64u);
   Suite all = load_suite(kSuites + "variants.json", "out");
   expand_all_variants(all, backend_names());
   EXPECT_EQ(all.variants.size(), backend_names().size());
@@ -178,6 +203,7 @@ TEST(Suite, ShippedSuitesParseAndNameExistingFilesAndBackends) {
 TEST(Shard, SlicesPartitionTheMatrix) {
   Suite s = parse_suite(minimal(), "x.json", "out");
   s.protocols = {"pair", "track"};
+  s.baselines.clear();  // the variants' grid alone
   const std::vector<Cell> all = build_matrix(s);
   ASSERT_EQ(all.size(), 8u);  // 2 sequences x 2 protocols x 2 variants
   for (int n = 1; n <= 10; ++n) {
@@ -199,6 +225,7 @@ TEST(Shard, ProtocolVariantsLeaveCellsOutButKeepTheGrid) {
   json j = minimal();
   j["protocols"] = {"pair", "scene"};
   j["protocol_variants"] = {{"scene", {"icp_loose"}}};
+  j["baselines"] = json::array();  // the variants' grid alone
   const Suite s = parse_suite(j, "x.json", "out");
   const std::vector<Cell> all = build_matrix(s);
   ASSERT_EQ(all.size(), 6u);  // 2 sequences x (pair: 2 variants + scene: icp_loose)

@@ -14,7 +14,8 @@ json run(const std::string& variant, const std::string& posture, const std::stri
   static const std::map<std::string, std::string> labels = {
       {"paper", "This paper's algorithm"},
       {"3dcs_icp", "3Dcs-ICP"},
-      {"standard_cf", "Standard coarse-fine"}};
+      {"standard_cf", "Standard coarse-fine"},
+      {"identity", "No registration (identity)"}};
   return {{"variant", variant},
           {"backend", variant},
           {"label", labels.at(variant)},
@@ -31,7 +32,13 @@ json run(const std::string& variant, const std::string& posture, const std::stri
           {"floor_rmse_mm", 0.5},
           {"rot_err_deg", 0.1},
           {"trans_err_mm", 0.2},
-          {"nn_rmse_mm", 0.3}};
+          {"nn_rmse_mm", 0.3},
+          {"nn_voxel_rmse_mm", 4.0},
+          {"nn_voxel_rmse_x_mm", 2.0},
+          {"nn_voxel_rmse_y_mm", 2.0},
+          {"nn_voxel_rmse_z_mm", 2.83},
+          {"rmse_normal_mm", 1.5},
+          {"rmse_tangential_mm", 2.0}};
 }
 
 json results() {
@@ -49,6 +56,9 @@ json results() {
   failed["runtime_s"] = nullptr;
   failed["rmse_mm"] = nullptr;
   runs.push_back(failed);
+  json still = run("identity", "tilt", "s1", 0.001, 12.0);  // a baseline: not in Table 1
+  still["baseline"] = true;
+  runs.push_back(still);
   json track = run("paper", "tilt", "s1", 100.0, 100.0);
   track["protocol"] = "track";  // not in Tables 1-2
   runs.push_back(track);
@@ -93,22 +103,36 @@ TEST(Tables, ColumnsFollowTheSuiteOrderAndReductionsUseCommonPostures) {
   EXPECT_TRUE(contains(t.markdown, "**75.00 %** (paper: 66.18 %)"));
 }
 
-TEST(Tables, RmseTableAveragesSubjectsAndShowsThePaperBesideItsAlgorithm) {
+TEST(Tables, RmseTableAveragesSubjectsAndShowsThePaperBesideTheNearestNeighbourColumns) {
   const Table t = rmse_table(results());
   SCOPED_TRACE(t.markdown);
-  // tilt: s1 median over repeats 2, s2 4 -> mean 3; floor 0.5 -> gap 2.5.
+  // tilt: NN 10 mm columns, the paper's Table 2 beside them, NN full resolution, then the
+  // ground-truth columns: s1 median over repeats 2, s2 4 -> mean 3; floor 0.5 -> gap 2.5.
   EXPECT_TRUE(contains(t.markdown,
-                       "| tilting | This paper's algorithm | 3.00 | 1.00 | 2.00 | 3.00 | 0.50 | "
-                       "2.50 | 0.10 | 0.20 | 4 / 4 | 6.96 | 4.97 | 2.35 | 3.48 |"));
-  // The failed run counts as a run but adds no value.
-  EXPECT_TRUE(contains(t.markdown, "| arching | 3Dcs-ICP | 9.00 |"));
+                       "| tilting | This paper's algorithm | 4.00 | 2.00 | 2.00 | 2.83 | 6.96 | "
+                       "4.97 | 2.35 | 3.48 | 0.30 | 3.00 | 1.50 | 2.00 | 0.50 | 2.50 | 4 / 4 |"));
+  // The failed run counts as a run but adds no value; no paper numbers beside 3Dcs-ICP.
+  EXPECT_TRUE(contains(t.markdown,
+                       "| arching | 3Dcs-ICP | 4.00 | 2.00 | 2.00 | 2.83 |  |  |  |  "
+                       "| 0.30 | 9.00 |"));
   EXPECT_TRUE(contains(t.markdown, "| 1 / 2 |"));
-  // average over postures: (3 + 6) / 2 = 4.5, beside the paper's 6.26.
-  EXPECT_TRUE(contains(t.markdown, "| **average** | This paper's algorithm | 4.50 |"));
-  EXPECT_TRUE(contains(t.markdown, "| 6.26 | 2.89 | 2.36 | 4.65 |"));
-  for (const char* unit : {"RMSE (mm)", "x (mm)", "rigid floor (mm)"}) {
-    EXPECT_TRUE(contains(t.markdown, unit)) << unit;
+  // average over postures: (3 + 6) / 2 = 4.5, the paper's 6.26 beside the NN columns.
+  EXPECT_TRUE(contains(t.markdown,
+                       "| **average** | This paper's algorithm | 4.00 | 2.00 | 2.00 | "
+                       "2.83 | 6.26 | 2.89 | 2.36 | 4.65 | 0.30 | 4.50 |"));
+  // The baseline has its row.
+  EXPECT_TRUE(contains(t.markdown, "| tilting | No registration (identity) | 4.00 |"));
+  EXPECT_TRUE(contains(t.csv, "tilt,identity,identity,"));
+  for (const char* head : {"NN 10 mm RMSE", "GT normal", "GT tangential", "GT rigid floor",
+                           "Measurable only with ground truth", "CAMERA"}) {
+    EXPECT_TRUE(contains(t.markdown, head)) << head;
   }
+}
+
+TEST(Tables, BaselinesAreLeftOutOfTheRuntimeTable) {
+  const Table t = runtime_table(results());
+  EXPECT_FALSE(contains(t.markdown, "No registration")) << t.markdown;
+  EXPECT_FALSE(contains(t.csv, "identity"));
 }
 
 TEST(Tables, TrackTableOnlyFromTrackRuns) {
