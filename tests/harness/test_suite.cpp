@@ -143,6 +143,32 @@ TEST(Suite, BaselinesDefaultToBothAndBadNamesAreErrors) {
   EXPECT_EQ(variant_of(parse_suite(minimal(), "s.json", "out"), cells[5]).variant, "rigid_oracle");
 }
 
+// A sequence may name its protocols and scene pipeline settings: its other protocols have no
+// cells (indices stay on the grid) and bad names are errors naming the key.
+TEST(Suite, SequenceProtocolsAndPipeline) {
+  json j = minimal();
+  j["protocols"] = {"pair", "scene"};
+  j["baselines"] = json::array();
+  j["sequences"].push_back({{"scenario", "../postures/arch.json"},
+                            {"protocols", {"scene"}},
+                            {"pipeline", {{"max_frames", 18}}}});
+  const Suite s = parse_suite(j, "x.json", "out");
+  ASSERT_EQ(s.sequences.size(), 3u);
+  EXPECT_EQ(s.sequences[2].protocols, (std::vector<std::string>{"scene"}));
+  EXPECT_EQ(s.sequences[2].pipeline.at("max_frames"), "18");
+  const std::vector<Cell> cells = build_matrix(s);
+  ASSERT_EQ(cells.size(), 10u);   // 2 x 2 x 2, then the arch's scene for 2 variants
+  EXPECT_EQ(cells[8].index, 10);  // its pair cells (8, 9) are left out of the grid
+  EXPECT_EQ(cells[8].protocol, "scene");
+  j["sequences"][2]["protocols"] = {"track"};
+  EXPECT_NE(error_of(j).find("sequences[2].protocols[0]: 'track' is not one of"), std::string::npos)
+      << error_of(j);
+  j["sequences"][2]["protocols"] = {"scene"};
+  j["sequences"][2]["pipeline"] = {{"frame_stride", 2}};
+  EXPECT_NE(error_of(j).find("sequences[2].pipeline.frame_stride"), std::string::npos)
+      << error_of(j);
+}
+
 TEST(Suite, UnknownBackendSettingOrProtocolFailsTheCheckBeforeAnyRun) {
   Suite s = parse_suite(minimal(), "dir/my_suite.json", "out");
   EXPECT_NO_THROW(check_suite(s));
