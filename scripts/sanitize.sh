@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${SANITIZE_BUILD_DIR:-build-asan}
 jobs=${JOBS:-$(nproc)}
-# Test executables and why each is here or not (minutes measured in fuzz/README.md).
+# Test executables and why each is here or not (its cost is in fuzz/README.md).
 tests=(test_io_cloud test_io_bounds test_io_recorded    # PCD, PLY, LZF, TUM PNG readers
        test_sequence_scenario test_sequence_folder        # scenario and sequence.json readers
        test_sequence_render test_sequence_motion          # rasterizer, noise, ground truth
