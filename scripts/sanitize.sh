@@ -13,10 +13,10 @@ jobs=${JOBS:-$(nproc)}
 tests=(test_io_cloud test_io_bounds test_io_recorded    # PCD, PLY, LZF, TUM PNG readers
        test_sequence_scenario test_sequence_folder        # scenario and sequence.json readers
        test_sequence_render test_sequence_motion          # rasterizer, noise, ground truth
+       test_sequence_body_motion                          # the real body through the renderer
        test_synthetic_body test_synthetic_makehuman       # the body and its MakeHuman loader
        test_gate_compare)                                 # the gate's JSON reading
-# Left out: test_sequence_body_motion (minutes of rendering under ASan), test_io_pcl_interop,
-# test_io_open3d_interop, test_sequence_pcl (PCL/Open3D builds).
+# Left out: test_io_pcl_interop, test_io_open3d_interop, test_sequence_pcl (PCL/Open3D builds).
 
 launcher=()
 if command -v ccache >/dev/null; then
