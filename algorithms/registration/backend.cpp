@@ -15,7 +15,7 @@ RegistrationResult Backend::align(const Cloud& source, const Cloud& target,
       source_shape.finite == source.points.size() && target_shape.finite == target.points.size();
   RegistrationResult result = clean ? align_impl(source, target, T_guess)
                                     : align_impl(finite_only(source), finite_only(target), T_guess);
-  check_output(result, T_guess, source_shape, target_shape);
+  check_output(result, T_guess, source_shape, target_shape, !keeps_guess_by_design());
   return result;
 }
 

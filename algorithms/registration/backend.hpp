@@ -53,6 +53,9 @@ class Backend {
   /// The backend's own registration; it sees only clouds that passed the input guard.
   virtual RegistrationResult align_impl(const Cloud& source, const Cloud& target,
                                         const Eigen::Isometry3d& T_guess) = 0;
+  /// true for what returns its answer without registering (the harness's identity and
+  /// rigid_oracle baselines): the output guard then does not flag an unchanged guess.
+  virtual bool keeps_guess_by_design() const { return false; }
 };
 
 }  // namespace bathbench

@@ -115,7 +115,7 @@ Cloud finite_only(const Cloud& cloud) {
 }
 
 void check_output(RegistrationResult& result, const Eigen::Isometry3d& T_guess,
-                  const CloudShape& source, const CloudShape& target) {
+                  const CloudShape& source, const CloudShape& target, bool flag_unchanged) {
   if (!result.T_target_source.matrix().allFinite()) {
     result.T_target_source = T_guess;
     flag(result, "non-finite transform (the guess is returned)");
@@ -132,7 +132,7 @@ void check_output(RegistrationResult& result, const Eigen::Isometry3d& T_guess,
   const bool unchanged = delta.translation().norm() < kUnchangedM &&
                          Eigen::AngleAxisd(delta.linear()).angle() < kUnchangedRad;
   const double apart_m = (T_guess * source.centroid - target.centroid).norm();
-  if (unchanged && apart_m > kApartM) {
+  if (flag_unchanged && unchanged && apart_m > kApartM) {
     flag(result, "the guess came back unchanged although it leaves the centroids " + mm(apart_m) +
                      " apart");
   }

@@ -31,8 +31,9 @@ void check_guess(const Eigen::Isometry3d& T_guess);
 Cloud finite_only(const Cloud& cloud);
 /// Flags `result` (converged = false, status not "ok") when its T or fitness is non-finite, its
 /// T is not rigid (the guess is kept instead), it did not converge, or it returned the guess
-/// unchanged although the guess leaves the source centroid more than 5 cm from the target's.
+/// unchanged although the guess leaves the source centroid more than 5 cm from the target's
+/// (unless `flag_unchanged` is false: a baseline that keeps the guess by design).
 void check_output(RegistrationResult& result, const Eigen::Isometry3d& T_guess,
-                  const CloudShape& source, const CloudShape& target);
+                  const CloudShape& source, const CloudShape& target, bool flag_unchanged = true);
 
 }  // namespace bathbench

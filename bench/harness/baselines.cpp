@@ -34,8 +34,8 @@ std::string BaselineBackend::description() const {
                "can reach.";
 }
 
-RegistrationResult BaselineBackend::align(const Cloud& source, const Cloud& target,
-                                          const Eigen::Isometry3d& /*T_guess*/) {
+RegistrationResult BaselineBackend::align_impl(const Cloud& source, const Cloud& target,
+                                               const Eigen::Isometry3d& /*T_guess*/) {
   RegistrationResult result;
   result.n_source = static_cast<int>(source.points.size());
   result.n_target = static_cast<int>(target.points.size());

@@ -27,9 +27,6 @@ class BaselineBackend : public Backend {
   std::string label() const override;
   std::string description() const override;
   SettingsTable& settings() override { return settings_; }
-  RegistrationResult align(const Cloud& source, const Cloud& target,
-                           const Eigen::Isometry3d& T_guess) override;
-
   bool needs_truth() const { return name_ == "rigid_oracle"; }
   /// The oracle's next answer, T_target_source; `available` false: no ground truth (align()
   /// then reports status "no ground truth").
@@ -40,6 +37,10 @@ class BaselineBackend : public Backend {
   SettingsTable settings_;  // none
   Eigen::Isometry3d truth_ = Eigen::Isometry3d::Identity();
   bool available_ = false;
+
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override;
+  bool keeps_guess_by_design() const override { return true; }
 };
 
 }  // namespace bathbench::harness

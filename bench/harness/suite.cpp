@@ -38,11 +38,20 @@ class Reader {
     return value.get<std::string>();
   }
 
-  int positive_int(const json& value, const std::string& key, int minimum) const {
-    if (!value.is_number_integer() || value.get<long long>() < minimum) {
-      fail(key, "must be an integer >= " + std::to_string(minimum));
+  // An integer in [minimum, maximum]; a value beyond int (4294967297) is refused, not wrapped.
+  int positive_int(const json& value, const std::string& key, int minimum,
+                   int maximum = 1000000) const {
+    const bool in_range = value.is_number_unsigned()
+                              ? value.get<unsigned long long>() <= static_cast<unsigned>(maximum) &&
+                                    value.get<unsigned long long>() >=
+                                        static_cast<unsigned long long>(std::max(minimum, 0))
+                              : value.is_number_integer() && value.get<long long>() >= minimum &&
+                                    value.get<long long>() <= maximum;
+    if (!in_range) {
+      fail(key,
+           "must be an integer in " + std::to_string(minimum) + ".." + std::to_string(maximum));
     }
-    return value.get<int>();
+    return static_cast<int>(value.get<long long>());
   }
 
   // {"key": value}: strings stay as they are, numbers and booleans as JSON writes them.
@@ -101,7 +110,7 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
   if (j.contains("description")) suite.description = r.text(j["description"], "description");
   if (j.contains("repeats")) suite.repeats = r.positive_int(j["repeats"], "repeats", 1);
   if (j.contains("warmup")) suite.warmup = r.positive_int(j["warmup"], "warmup", 0);
-  if (j.contains("threads")) suite.threads = r.positive_int(j["threads"], "threads", 1);
+  if (j.contains("threads")) suite.threads = r.positive_int(j["threads"], "threads", 1, 256);
   if (j.contains("track")) {
     r.only_keys(j["track"], "track", {"stride", "max_frames"});
     const json& t = j["track"];

@@ -149,7 +149,7 @@ TEST(CliOutputs, SigtermedRunWritesTheFinishedRunsMarkedIncomplete) {
   write_file_atomically((root / "suite.json").string(),
                         R"({"format": "bathbench.suite/1", "name": "sigterm", "repeats": 100000,
                             "warmup": 0, "variants": ["icp"], "protocols": ["pair"],
-                            "sequences": [{"folder": "seq"}]})");
+                            "baselines": [], "sequences": [{"folder": "seq"}]})");
   const fs::path out = root / "out";
   fs::create_directories(out / "images");
   write_file_atomically((out / "images" / "stale.png").string(), "an earlier run's figure");

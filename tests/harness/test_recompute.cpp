@@ -86,7 +86,7 @@ TEST(Recompute, RmseAndFloorFromARecordMatchWithinTwoPercent) {
       "sequence_set": {"frames": 2, "camera.width": 424, "camera.height": 240},
       "sequences": [{"scenario": "../postures/tilt.json", "subjects": ["s1", "s2"]},
                     {"scenario": "../postures/arch.json", "subjects": ["s1"]}],
-      "variants": ["icp"]})");
+      "variants": ["icp"], "baselines": []})");
   const Suite suite = parse_suite(j, dir + "suites/recompute.json", "out");
   RunOptions options;
   options.progress = false;

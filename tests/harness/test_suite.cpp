@@ -94,6 +94,15 @@ TEST(Suite, BadValuesAreErrorsNamingFileAndKey) {
   j["threads"] = "two";
   expect_error(j, "threads");
   j = minimal();
+  j["repeats"] = 4294967297ULL;  // 2^32 + 1: refused, not wrapped to 1
+  expect_error(j, "repeats: must be an integer in 1..1000000");
+  j = minimal();
+  j["threads"] = 257;
+  expect_error(j, "threads: must be an integer in 1..256");
+  j = minimal();
+  j["warmup"] = -1;
+  expect_error(j, "warmup");
+  j = minimal();
   j["protocols"] = json::array();
   expect_error(j, "protocols");
   j = minimal();
