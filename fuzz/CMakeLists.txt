@@ -17,4 +17,8 @@ bathbench_fuzzer(fuzz_suite
   SOURCES ${PROJECT_SOURCE_DIR}/bench/harness/suite.cpp
           ${PROJECT_SOURCE_DIR}/algorithms/pipeline/pipeline_settings.cpp
           ${PROJECT_SOURCE_DIR}/algorithms/registration/settings.cpp
+          # is_baseline() for the suite's "baselines"; the baseline backend's base (Eigen only)
+          ${PROJECT_SOURCE_DIR}/bench/harness/baselines.cpp
+          ${PROJECT_SOURCE_DIR}/algorithms/registration/backend.cpp
+          ${PROJECT_SOURCE_DIR}/algorithms/registration/guards.cpp
   LIBS bathbench_io Eigen3::Eigen nlohmann_json::nlohmann_json)
