@@ -409,6 +409,8 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin,
     file = json::parse(json_text);
   } catch (const json::parse_error& e) {
     throw std::invalid_argument(not_json_message(origin, json_text, e.byte));
+  } catch (const json::out_of_range&) {  // a number beyond double
+    throw std::invalid_argument(origin + ": not valid JSON: a number is out of range");
   }
   if (!file.is_object()) throw std::invalid_argument(origin + ": expected a JSON object");
   for (const char* required : {"format", "name"}) {

@@ -129,6 +129,8 @@ FolderSequence::FolderSequence(const std::string& dir) {
     j = json::parse(manifest_text);
   } catch (const json::parse_error& e) {
     throw std::runtime_error(not_json_message(manifest_path_, manifest_text, e.byte));
+  } catch (const json::out_of_range&) {  // a number beyond double (found by fuzz_sequence)
+    throw std::runtime_error(manifest_path_ + ": not valid JSON: a number is out of range");
   }
   const std::string& f = manifest_path_;
   const std::string format = text(j, "format", f, "");
