@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -155,9 +157,15 @@ RunOutcome run_suite(const Suite& suite, const RunOptions& options, const Sequen
       sequence = open(spec);
       open_index = cell.sequence;
     }
-    std::unique_ptr<Backend> backend = cell.baseline
-                                           ? std::make_unique<BaselineBackend>(variant.backend)
-                                           : configured_backend(suite, variant);
+    BaselineBackend* baseline = nullptr;  // the protocols hand the oracle its answers
+    std::unique_ptr<Backend> backend;
+    if (cell.baseline) {
+      auto made = std::make_unique<BaselineBackend>(variant.backend);
+      baseline = made.get();
+      backend = std::move(made);
+    } else {
+      backend = configured_backend(suite, variant);
+    }
     progress.set_task(variant.variant + " | " + spec.label() + " | " + cell.protocol);
     ProtocolContext context{*sequence,
                             *backend,
@@ -168,7 +176,7 @@ RunOutcome run_suite(const Suite& suite, const RunOptions& options, const Sequen
                             options.stop_requested,
                             [&](const std::string& what) { progress.tick(what); },
                             options.out_dir,
-                            dynamic_cast<BaselineBackend*>(backend.get()),
+                            baseline,
                             suite.pipeline};
     for (const auto& [key, value] : spec.pipeline) context.pipeline[key] = value;
     if (cell.baseline) context.base["baseline"] = true;

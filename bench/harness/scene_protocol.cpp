@@ -1,6 +1,5 @@
 #include "bench/harness/scene_protocol.hpp"
 
-#include <algorithm>
 #include <chrono>
 
 #include "algorithms/pipeline/pipeline_settings.hpp"
@@ -33,6 +32,7 @@ void put_scored_frames(json& r, const SceneRun& run) {
   json per_frame = json::array(), per_frame_normal = json::array(),
        per_frame_tangential = json::array();
   int worst = -1;
+  double worst_mm = 0.0;
   for (std::size_t k = 0; k < run.frames.size(); ++k) {
     const SceneFrame& f = run.frames[k];
     const bool has = f.has_path_error && f.path_error.n_points > 0;
@@ -41,11 +41,12 @@ void put_scored_frames(json& r, const SceneRun& run) {
     per_frame_tangential.push_back(has ? json(f.path_error.tangential_rmse_m * 1e3) : json());
     if (k == 0 || !has) continue;
     scored.push_back(f.path_error);
-    if (frame_rmse_mm.empty() ||
-        f.path_error.rmse_m * 1e3 > *std::max_element(frame_rmse_mm.begin(), frame_rmse_mm.end())) {
+    const double rmse_mm = f.path_error.rmse_m * 1e3;
+    if (frame_rmse_mm.empty() || rmse_mm > worst_mm) {  // the first of equal maxima
       worst = f.index;
+      worst_mm = rmse_mm;
     }
-    frame_rmse_mm.push_back(f.path_error.rmse_m * 1e3);
+    frame_rmse_mm.push_back(rmse_mm);
   }
   r["frame_path_rmse_mm"] = per_frame;
   r["frame_path_normal_rmse_mm"] = per_frame_normal;
@@ -69,7 +70,7 @@ void put_scored_frames(json& r, const SceneRun& run) {
   r["scored_path_within_tolerance"] = pooled.within_share;
   r["scored_frame_rmse_median_mm"] = median(frame_rmse_mm);
   r["scored_frame_rmse_p95_mm"] = percentile(frame_rmse_mm, 0.95);
-  r["scored_frame_rmse_max_mm"] = *std::max_element(frame_rmse_mm.begin(), frame_rmse_mm.end());
+  r["scored_frame_rmse_max_mm"] = worst_mm;
   r["scored_worst_frame"] = worst;
 }
 

@@ -170,6 +170,7 @@ void apply_override(json& root, const std::string& text, const std::string& orig
 struct Reader {
   const json& root;
   const std::string& origin;
+  std::string prefix;  ///< put before every key in messages ("segments[2].")
 
   const json& at(const std::string& key) const {
     const json* j = &root;
@@ -183,31 +184,32 @@ struct Reader {
     if (!std::isfinite(v) || v < lo || v > hi) {
       std::ostringstream os;
       os << "must be in [" << lo << ", " << hi << "], got " << v;
-      fail(origin, key, os.str());
+      fail(origin, prefix + key, os.str());
     }
     return v;
   }
   int64_t integer(const std::string& key, int64_t lo, int64_t hi) const {
     const json& j = at(key);
     const double v = j.get<double>();
-    if (std::floor(v) != v) fail(origin, key, "expected an integer, got " + j.dump());
+    if (std::floor(v) != v) fail(origin, prefix + key, "expected an integer, got " + j.dump());
     if (v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
       std::ostringstream os;
       os << "must be in [" << lo << ", " << hi << "], got " << j.dump();
-      fail(origin, key, os.str());
+      fail(origin, prefix + key, os.str());
     }
     return j.is_number_unsigned() ? static_cast<int64_t>(j.get<uint64_t>()) : j.get<int64_t>();
   }
   std::string text(const std::string& key) const { return at(key).get<std::string>(); }
   Eigen::Vector3d vec3(const std::string& key, double scale) const {
     const json& j = at(key);
-    if (j.size() != 3) fail(origin, key, "expected 3 numbers, got " + std::to_string(j.size()));
+    if (j.size() != 3)
+      fail(origin, prefix + key, "expected 3 numbers, got " + std::to_string(j.size()));
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) {
       if (!j[i].is_number())
-        fail(origin, key, std::string("expected 3 numbers, got a ") + j[i].type_name());
+        fail(origin, prefix + key, std::string("expected 3 numbers, got a ") + j[i].type_name());
       v[i] = j[i].get<double>() * scale;
-      if (!std::isfinite(v[i])) fail(origin, key, "not finite");
+      if (!std::isfinite(v[i])) fail(origin, prefix + key, "not finite");
     }
     return v;
   }
@@ -219,7 +221,7 @@ std::vector<SessionSegment> read_segments(const json& list, const std::string& o
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string key = "segments[" + std::to_string(i) + "]";
     const json& j = list[i];
-    if (!j.is_object()) fail(origin, key, "expected an object, got " + j.dump());
+    if (!j.is_object()) fail(origin, key, std::string("expected an object, got ") + j.type_name());
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (it.key() != "posture" && it.key() != "amplitude_deg" && it.key() != "duration_s" &&
           it.key() != "hold_s") {
@@ -232,23 +234,15 @@ std::vector<SessionSegment> read_segments(const json& list, const std::string& o
                        {"hold_s", j.value("hold_s", json(0.0))}};
     if (!full["posture"].is_string()) fail(origin, key + ".posture", "missing (a string)");
     if (!full["duration_s"].is_number()) fail(origin, key + ".duration_s", "missing (a number)");
-    SessionSegment seg;
-    seg.posture = full["posture"].get<std::string>();
     for (const char* f : {"amplitude_deg", "hold_s"}) {
       if (!full[f].is_number()) fail(origin, key + "." + f, "expected a number");
     }
-    const auto number = [&](const char* f, double lo, double hi) {
-      const double v = full[f].get<double>();
-      if (!std::isfinite(v) || v < lo || v > hi) {
-        std::ostringstream os;
-        os << "must be in [" << lo << ", " << hi << "], got " << full[f].dump();
-        fail(origin, key + "." + f, os.str());
-      }
-      return v;
-    };
-    seg.amplitude_deg = number("amplitude_deg", -90.0, 90.0);
-    seg.duration_s = number("duration_s", 0.1, 600.0);
-    seg.hold_s = number("hold_s", 0.0, 3600.0);
+    const Reader r{full, origin, key + "."};
+    SessionSegment seg;
+    seg.posture = r.text("posture");
+    seg.amplitude_deg = r.number("amplitude_deg", -90.0, 90.0);
+    seg.duration_s = r.number("duration_s", 0.1, 600.0);
+    seg.hold_s = r.number("hold_s", 0.0, 3600.0);
     try {
       (void)segment_target(seg);
     } catch (const std::invalid_argument& e) {
@@ -260,7 +254,7 @@ std::vector<SessionSegment> read_segments(const json& list, const std::string& o
 }
 
 Scenario to_scenario(const json& root, const std::string& origin, bool duration_given) {
-  const Reader r{root, origin};
+  const Reader r{root, origin, ""};
   Scenario s;
   const std::string format = r.text("format");
   if (format != kScenarioFormat && format != kSessionFormat) {
