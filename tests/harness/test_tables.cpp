@@ -129,6 +129,17 @@ TEST(Tables, RmseTableAveragesSubjectsAndShowsThePaperBesideTheNearestNeighbourC
   }
 }
 
+TEST(Tables, AGapThatRoundsToZeroHasNoSign) {
+  // The oracle's RMSE equals its floor up to round-off: a gap of -1e-12 mm reads 0.00.
+  json r = results();
+  json oracle = run("identity", "twist", "s1", 0.001, 0.5 - 1e-12);
+  oracle["baseline"] = true;
+  r["runs"].push_back(oracle);
+  const Table t = rmse_table(r);
+  EXPECT_TRUE(contains(t.markdown, "| 0.50 | 0.00 | 1 / 1 |")) << t.markdown;
+  EXPECT_FALSE(contains(t.markdown, "-0.00")) << t.markdown;
+}
+
 TEST(Tables, BaselinesAreLeftOutOfTheRuntimeTable) {
   const Table t = runtime_table(results());
   EXPECT_FALSE(contains(t.markdown, "No registration")) << t.markdown;
