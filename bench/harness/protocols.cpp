@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "bench/harness/perturbation_protocol.hpp"
 #include "bench/harness/scene_protocol.hpp"
 #include "bench/harness/session_protocol.hpp"
 
@@ -64,6 +65,8 @@ json run_record(const json& base, int repeat, int i, int j, const Cloud& source,
   return record;
 }
 
+}  // namespace
+
 void put_failure(json& record, const std::string& status) {
   record["status"] = status;
   record["converged"] = false;
@@ -74,7 +77,15 @@ void put_failure(json& record, const std::string& status) {
   for (const auto& [key, field] : metric_fields()) record[key] = nullptr;
 }
 
-}  // namespace
+void put_alignment(json& record, const TimedAlign& run) {
+  record["status"] = run.result.status;
+  record["converged"] = run.result.converged;
+  record["T_target_source"] = transform_json(run.result.T_target_source);
+  record["runtime_s"] = run.runtime_s;
+  record["cpu_s"] = run.cpu_s;
+  record["stages_s"] = stages_json(run.result.stages, run.runtime_s);
+  record["iterations"] = run.result.iterations;
+}
 
 Correspondences truth_between(const SequenceSource& sequence, const PointTable& source_frame, int i,
                               int j) {
@@ -118,6 +129,7 @@ const std::vector<ProtocolEntry>& protocols() {
       {"track", run_track},
       {"scene", run_scene},
       {"session", run_session},
+      {"perturbation", run_perturbation},
   };
   return table;
 }
@@ -209,13 +221,7 @@ std::vector<json> run_pair(const ProtocolContext& c) {
       put_failure(record, "error: " + run.error);
       record["n_points"] = truth.size();
     } else {
-      record["status"] = run.result.status;
-      record["converged"] = run.result.converged;
-      record["T_target_source"] = transform_json(run.result.T_target_source);
-      record["runtime_s"] = run.runtime_s;
-      record["cpu_s"] = run.cpu_s;
-      record["stages_s"] = stages_json(run.result.stages, run.runtime_s);
-      record["iterations"] = run.result.iterations;
+      put_alignment(record, run);
       put_metrics(record, evaluate_pair(truth, run.result.T_target_source, info.T_chair_camera,
                                         source.points, target.points));
     }

@@ -39,7 +39,7 @@ struct ProtocolEntry {
   ProtocolFn run;
 };
 
-/// Every protocol, by name ("pair", "track", "scene", "session").
+/// Every protocol, by name ("pair", "track", "scene", "session", "perturbation").
 const std::vector<ProtocolEntry>& protocols();
 /// Throws std::invalid_argument naming the known protocols.
 const ProtocolEntry& find_protocol(const std::string& name);
@@ -83,5 +83,9 @@ nlohmann::json transform_json(const Eigen::Isometry3d& T);  ///< 16 numbers, row
 nlohmann::json stages_json(const StageTimes& stages, double runtime_s);
 /// The metric fields of a record (rmse_mm ... n_points); NaN becomes null.
 void put_metrics(nlohmann::json& record, const PairMetrics& metrics);
+/// A registration's status, transform, times, stages and iterations into a record.
+void put_alignment(nlohmann::json& record, const TimedAlign& run);
+/// A record whose registration failed: `status`, and null transform, times and metrics.
+void put_failure(nlohmann::json& record, const std::string& status);
 
 }  // namespace bathbench::harness

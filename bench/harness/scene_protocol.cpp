@@ -4,6 +4,7 @@
 
 #include "algorithms/pipeline/pipeline_settings.hpp"
 #include "algorithms/pipeline/scene_pipeline.hpp"
+#include "bench/harness/error_histogram.hpp"
 #include "bench/harness/metrics.hpp"
 #include "bench/harness/scene_figures.hpp"
 
@@ -33,6 +34,7 @@ void put_scored_frames(json& r, const SceneRun& run) {
        per_frame_tangential = json::array();
   int worst = -1;
   double worst_mm = 0.0;
+  ErrorHistogram points;
   for (std::size_t k = 0; k < run.frames.size(); ++k) {
     const SceneFrame& f = run.frames[k];
     const bool has = f.has_path_error && f.path_error.n_points > 0;
@@ -41,6 +43,7 @@ void put_scored_frames(json& r, const SceneRun& run) {
     per_frame_tangential.push_back(has ? json(f.path_error.tangential_rmse_m * 1e3) : json());
     if (k == 0 || !has) continue;
     scored.push_back(f.path_error);
+    points.add(f.path_error);
     const double rmse_mm = f.path_error.rmse_m * 1e3;
     if (frame_rmse_mm.empty() || rmse_mm > worst_mm) {  // the first of equal maxima
       worst = f.index;
@@ -52,6 +55,7 @@ void put_scored_frames(json& r, const SceneRun& run) {
   r["frame_path_normal_rmse_mm"] = per_frame_normal;
   r["frame_path_tangential_rmse_mm"] = per_frame_tangential;
   r["scored_frames"] = scored.size();
+  r["scored_point_error_histogram"] = points.to_json();
   if (scored.empty()) {
     for (const char* key :
          {"scored_path_rmse_mm", "scored_path_max_mm", "scored_path_normal_rmse_mm",

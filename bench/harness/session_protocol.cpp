@@ -8,6 +8,7 @@
 
 #include "algorithms/pipeline/pipeline_settings.hpp"
 #include "algorithms/pipeline/scene_pipeline.hpp"
+#include "bench/harness/error_histogram.hpp"
 #include "bench/harness/metrics.hpp"
 #include "bench/harness/session_figures.hpp"
 
@@ -118,6 +119,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
   double busy_until = t0;
 
   PathSums sums;
+  ErrorHistogram points;  // every scored frame x path point
   std::vector<double> latencies, wall_latencies, lags;
   json flagged_frames = json::array();
   json times = json::array(), rmse = json::array(), normal_max = json::array(),
@@ -190,6 +192,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
         truth.size() >= 3 ? rms_error_m(truth, best_rigid_transform(truth.source, truth.target))
                           : NAN;
     sums.add(err);
+    points.add(err);
     const double frame_mm = err.rmse_m * 1e3;
     if (err.n_points > 0 && (worst_frame < 0 || frame_mm > worst_mm)) {
       worst_frame = j;
@@ -240,6 +243,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
   record["lag_median_s"] = median(lags);
   record["lag_max_s"] = percentile(lags, 1.0);
   record["flagged_frames"] = flagged_frames;
+  record["point_error_histogram"] = points.to_json();
   record["frame_time_s"] = times;
   record["frame_path_rmse_mm"] = rmse;
   record["frame_path_normal_max_mm"] = normal_max;

@@ -14,16 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-double number(const json& r, const char* key) {
-  const auto it = r.find(key);
-  return it != r.end() && it->is_number() ? it->get<double>() : NAN;
-}
-
-std::string text(const json& r, const char* key) {
-  const auto it = r.find(key);
-  return it != r.end() && it->is_string() ? it->get<std::string>() : "";
-}
-
 using Group = std::tuple<std::string, std::string, std::string>;  // session, subject, onto
 
 }  // namespace
@@ -35,12 +25,13 @@ Table session_table(const json& results) {
   std::map<Group, const json*> static_path;
   for (const json& r : results.at("runs")) {
     if (r.value("protocol", "") != "session") continue;
-    const Group g{text(r, "scenario"), text(r, "subject"), text(r, "registers_onto")};
+    const Group g{json_text(r, "scenario"), json_text(r, "subject"),
+                  json_text(r, "registers_onto")};
     if (!rows.count(g)) groups.push_back(g);
     auto& cs = clocks[g];
-    if (std::find(cs.begin(), cs.end(), text(r, "clock")) == cs.end())
-      cs.push_back(text(r, "clock"));
-    if (text(r, "variant") == "identity") {
+    if (std::find(cs.begin(), cs.end(), json_text(r, "clock")) == cs.end())
+      cs.push_back(json_text(r, "clock"));
+    if (json_text(r, "variant") == "identity") {
       static_path[g] = &r;
     }
     rows[g].push_back(&r);
@@ -72,49 +63,52 @@ Table session_table(const json& results) {
          "status\n";
   for (const Group& g : groups) {
     const json* still = static_path.count(g) ? static_path.at(g) : nullptr;
-    const double still_within = still != nullptr ? number(*still, "within_tolerance") : NAN;
+    const double still_within = still != nullptr ? json_number(*still, "within_tolerance") : NAN;
     for (const std::string& clock : clocks[g]) {
       std::vector<const json*> in_clock;
       for (const json* r : rows[g]) {
-        if (text(*r, "clock") == clock && text(*r, "variant") != "identity") in_clock.push_back(r);
+        if (json_text(*r, "clock") == clock && json_text(*r, "variant") != "identity")
+          in_clock.push_back(r);
       }
       if (still != nullptr) in_clock.insert(in_clock.begin(), still);
       for (const json* r : in_clock) {
         const bool is_still = r == still;
-        const double within = number(*r, "within_tolerance");
+        const double within = json_number(*r, "within_tolerance");
         const double gain = is_still ? NAN : 100.0 * (within - still_within);
-        const std::string variant = text(*r, "variant");
-        const std::string name = variant == text(*r, "backend")
-                                     ? text(*r, "label")
-                                     : text(*r, "label") + " [" + variant + "]";
+        const std::string variant = json_text(*r, "variant");
+        const std::string name = variant == json_text(*r, "backend")
+                                     ? json_text(*r, "label")
+                                     : json_text(*r, "label") + " [" + variant + "]";
         md << "| " << std::get<0>(g) << " | " << std::get<1>(g) << " | " << std::get<2>(g) << " | "
            << (is_still ? "(any)" : clock) << " | " << name << " | " << fixed(100.0 * within, 2)
            << " | " << (is_still ? "–" : fixed(gain, 2)) << " | "
-           << fixed(number(*r, "time_out_of_tolerance_s"), 2) << " | "
-           << fixed(number(*r, "worst_frame_path_rmse_mm"), 2) << " | "
-           << fixed(number(*r, "path_normal_rmse_mm"), 2) << " | "
-           << fixed(number(*r, "path_tangential_rmse_mm"), 2) << " | "
-           << fixed(number(*r, "drift_mm"), 2) << " | " << fixed(number(*r, "frames_registered"), 0)
-           << " / " << fixed(number(*r, "frames_missed"), 0) << " | "
-           << fixed(number(*r, "stride"), 0) << " | "
-           << fixed(1e3 * number(*r, "latency_median_s"), 1) << " / "
-           << fixed(1e3 * number(*r, "latency_p99_s"), 1) << " / "
-           << fixed(1e3 * number(*r, "latency_max_s"), 1) << " | "
-           << fixed(number(*r, "lag_median_s"), 3) << " / " << fixed(number(*r, "lag_max_s"), 3)
-           << " | " << fixed(number(*r, "frames_flagged"), 0) << " | " << text(*r, "status")
+           << fixed(json_number(*r, "time_out_of_tolerance_s"), 2) << " | "
+           << fixed(json_number(*r, "worst_frame_path_rmse_mm"), 2) << " | "
+           << fixed(json_number(*r, "path_normal_rmse_mm"), 2) << " | "
+           << fixed(json_number(*r, "path_tangential_rmse_mm"), 2) << " | "
+           << fixed(json_number(*r, "drift_mm"), 2) << " | "
+           << fixed(json_number(*r, "frames_registered"), 0) << " / "
+           << fixed(json_number(*r, "frames_missed"), 0) << " | "
+           << fixed(json_number(*r, "stride"), 0) << " | "
+           << fixed(1e3 * json_number(*r, "latency_median_s"), 1) << " / "
+           << fixed(1e3 * json_number(*r, "latency_p99_s"), 1) << " / "
+           << fixed(1e3 * json_number(*r, "latency_max_s"), 1) << " | "
+           << fixed(json_number(*r, "lag_median_s"), 3) << " / "
+           << fixed(json_number(*r, "lag_max_s"), 3) << " | "
+           << fixed(json_number(*r, "frames_flagged"), 0) << " | " << json_text(*r, "status")
            << " |\n";
         csv << std::get<0>(g) << "," << std::get<1>(g) << ",\"" << std::get<2>(g) << "\","
-            << (is_still ? "any" : clock) << "," << variant << "," << text(*r, "backend") << ","
-            << (r->value("baseline", false) ? "true" : "false") << "," << csv_number(within) << ","
-            << csv_number(gain);
+            << (is_still ? "any" : clock) << "," << variant << "," << json_text(*r, "backend")
+            << "," << (r->value("baseline", false) ? "true" : "false") << "," << csv_number(within)
+            << "," << csv_number(gain);
         for (const char* key :
              {"time_out_of_tolerance_s", "worst_frame_path_rmse_mm", "path_normal_rmse_mm",
               "path_tangential_rmse_mm", "drift_mm", "frames_scored", "frames_registered",
               "frames_missed", "stride", "latency_median_s", "latency_p99_s", "latency_max_s",
               "lag_median_s", "lag_max_s", "frames_flagged"}) {
-          csv << "," << csv_number(number(*r, key));
+          csv << "," << csv_number(json_number(*r, key));
         }
-        csv << ",\"" << text(*r, "status") << "\"\n";
+        csv << ",\"" << json_text(*r, "status") << "\"\n";
       }
     }
   }

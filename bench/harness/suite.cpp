@@ -54,6 +54,29 @@ class Reader {
     return static_cast<int>(value.get<long long>());
   }
 
+  // A finite number in [minimum, maximum].
+  double number(const json& value, const std::string& key, double minimum, double maximum) const {
+    if (!value.is_number() || !(value.get<double>() >= minimum && value.get<double>() <= maximum)) {
+      fail(key, "must be a number in " + std::to_string(minimum) + ".." + std::to_string(maximum));
+    }
+    return value.get<double>();
+  }
+
+  // A non-empty, increasing list of numbers in [minimum, maximum].
+  std::vector<double> increasing(const json& value, const std::string& key, double minimum,
+                                 double maximum) const {
+    if (!value.is_array() || value.empty() || value.size() > 64) {
+      fail(key, "must be an array of 1 to 64 numbers");
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const std::string at = key + "[" + std::to_string(i) + "]";
+      out.push_back(number(value[i], at, minimum, maximum));
+      if (i > 0 && out[i] <= out[i - 1]) fail(at, "must be larger than the value before it");
+    }
+    return out;
+  }
+
   // {"key": value}: strings stay as they are, numbers and booleans as JSON writes them.
   Overrides overrides(const json& value, const std::string& key) const {
     if (!value.is_object()) fail(key, "must be an object of key: value");
@@ -80,6 +103,21 @@ std::string join_path(const fs::path& base, const std::string& relative) {
   return (p.is_absolute() ? p : base / p).lexically_normal().string();
 }
 
+void parse_perturbation(const Reader& r, const json& p, PerturbationOptions& out) {
+  r.only_keys(p, "perturbation",
+              {"angles_deg", "offsets_mm", "draws", "seed", "success_margin_mm"});
+  if (p.contains("angles_deg"))
+    out.angles_deg = r.increasing(p["angles_deg"], "perturbation.angles_deg", 0.0, 180.0);
+  if (p.contains("offsets_mm"))
+    out.offsets_mm = r.increasing(p["offsets_mm"], "perturbation.offsets_mm", 0.0, 2000.0);
+  if (p.contains("draws")) out.draws = r.positive_int(p["draws"], "perturbation.draws", 1, 10000);
+  if (p.contains("seed")) out.seed = r.positive_int(p["seed"], "perturbation.seed", 0);
+  if (p.contains("success_margin_mm")) {
+    out.success_margin_mm =
+        r.number(p["success_margin_mm"], "perturbation.success_margin_mm", 0.0, 1000.0);
+  }
+}
+
 }  // namespace
 
 json SequenceSpec::to_json() const {
@@ -98,8 +136,8 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
   const Reader r(file);
   r.only_keys(j, "",
               {"format", "name", "description", "repeats", "warmup", "threads", "protocols",
-               "sequences", "sequence_set", "variants", "track", "session", "pipeline",
-               "protocol_variants", "baselines"});
+               "sequences", "sequence_set", "variants", "track", "session", "perturbation",
+               "pipeline", "protocol_variants", "baselines"});
   Suite suite;
   suite.file = file;
   suite.content = j;
@@ -120,7 +158,6 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
       if (suite.track.max_frames == 1) r.fail("track.max_frames", "must be 0 (all) or >= 2");
     }
   }
-  // Pipeline settings (the suite's or a sequence's), checked by name and value.
   if (j.contains("session")) {
     r.only_keys(j["session"], "session", {"clocks", "stride"});
     const json& t = j["session"];
@@ -147,6 +184,8 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
       }
     }
   }
+  if (j.contains("perturbation")) parse_perturbation(r, j["perturbation"], suite.perturbation);
+  // Pipeline settings (the suite's or a sequence's), checked by name and value.
   const auto pipeline_of = [&](const json& value, const std::string& where) {
     const Overrides out = r.overrides(value, where);
     ScenePipelineSettings settings;

@@ -48,6 +48,18 @@ struct SessionOptions {
   int stride_for(const std::string& variant, const std::string& backend) const;
 };
 
+/// The perturbation protocol's grid (bench/harness/README.md, "perturbation"; issue 13): the
+/// pair started from the best rigid transform moved by every angle x offset, `draws` seeded
+/// random axes and directions per grid cell.
+struct PerturbationOptions {
+  std::vector<double> angles_deg = {0.0, 10.0, 20.0, 30.0};
+  std::vector<double> offsets_mm = {0.0, 25.0, 50.0, 100.0};
+  int draws = 10;
+  int seed = 1;
+  /// A run succeeds when its ground-truth RMSE is at most the rigid floor plus this.
+  double success_margin_mm = 2.0;
+};
+
 struct Suite {
   std::string file;  ///< where it was read from
   std::string name;
@@ -61,6 +73,7 @@ struct Suite {
   int threads = 1;                     ///< threads every backend gets
   TrackOptions track;
   SessionOptions session;
+  PerturbationOptions perturbation;
   /// The scene protocol's pipeline settings by name (algorithms/pipeline/pipeline_settings.hpp),
   /// e.g. {"frame_step": 3, "path.pattern": "bow"}; checked when the suite is read.
   Overrides pipeline;

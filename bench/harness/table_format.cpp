@@ -25,6 +25,16 @@ std::string csv_number(std::optional<double> value) {
   return text;
 }
 
+double json_number(const json& record, const char* key) {
+  const auto it = record.find(key);
+  return it != record.end() && it->is_number() ? it->get<double>() : NAN;
+}
+
+std::string json_text(const json& record, const char* key) {
+  const auto it = record.find(key);
+  return it != record.end() && it->is_string() ? it->get<std::string>() : "";
+}
+
 std::string meta_line(const json& results) {
   const json& meta = results.value("meta", json::object());
   std::ostringstream out;

@@ -494,8 +494,8 @@ Table path_table(const json& results) {
 
 namespace {
 
-constexpr const char* kTableNames[] = {"table1_runtime", "table2_rmse", "table_track",
-                                       "table3_path", "table4_session"};
+constexpr const char* kTableNames[] = {"table1_runtime", "table2_rmse",    "table_track",
+                                       "table3_path",    "table4_session", "table5_perturbation"};
 
 void write_table(const std::filesystem::path& dir, const char* name, const Table& table) {
   write_file_atomically((dir / (std::string(name) + ".md")).string(), table.markdown);
@@ -511,6 +511,8 @@ void write_tables(const std::string& out_dir, const json& results) {
   if (has_protocol(results, "track")) write_table(dir, kTableNames[2], track_table(results));
   if (has_protocol(results, "scene")) write_table(dir, kTableNames[3], path_table(results));
   if (has_protocol(results, "session")) write_table(dir, kTableNames[4], session_table(results));
+  if (has_protocol(results, "perturbation"))
+    write_table(dir, kTableNames[5], perturbation_table(results));
 }
 
 std::vector<std::string> table_file_names() {

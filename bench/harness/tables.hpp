@@ -29,11 +29,14 @@ Table path_table(const nlohmann::json& results);
 /// backend, the within-tolerance share beside the static path's, time out of tolerance, the worst
 /// frame, normal/tangential RMSE, drift, registered and missed frames, latency and lag.
 Table session_table(const nlohmann::json& results);
+/// Table 5, perturbation protocol (perturbation_table.cpp): per sequence x backend the share of
+/// perturbed starts that reached the rigid floor plus the margin, by angle and by offset.
+Table perturbation_table(const nlohmann::json& results);
 bool has_protocol(const nlohmann::json& results, const std::string& protocol);
 
 /// Writes table1_runtime.{md,csv}, table2_rmse.{md,csv} and (with track runs)
-/// table_track.{md,csv}, table3_path.{md,csv} and table4_session.{md,csv} (each with its
-/// protocol's runs) into out_dir, atomically.
+/// table_track.{md,csv}, table3_path.{md,csv}, table4_session.{md,csv} and
+/// table5_perturbation.{md,csv} (each with its protocol's runs) into out_dir, atomically.
 void write_tables(const std::string& out_dir, const nlohmann::json& results);
 /// Every file name write_tables() may write (the tables `run` owns in its out dir).
 std::vector<std::string> table_file_names();

@@ -10,7 +10,9 @@
 namespace bathbench::report {
 namespace {
 
-std::string num(double v, int digits = 1) { return svg_number(v, digits); }
+std::string num(double v, int digits = 1) {
+  return svg_number(v, digits);
+}
 
 }  // namespace
 
@@ -21,7 +23,9 @@ std::string line_chart_svg(const LineChart& c) {
   const double bottom = 40 + 20.0 * static_cast<double>((entries + 2) / 3);
   const double plot_w = W - left - right, plot_h = H - top - bottom;
 
-  double x_max = 0.0, y_hi = std::isfinite(c.reference) ? c.reference : 0.0, y_lo = HUGE_VAL;
+  const bool x_ref = c.reference_vertical && std::isfinite(c.reference);
+  const bool y_ref = !c.reference_vertical && std::isfinite(c.reference);
+  double x_max = x_ref ? c.reference : 0.0, y_hi = y_ref ? c.reference : 0.0, y_lo = HUGE_VAL;
   for (const LineSeries& s : c.series) {
     for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
       if (!std::isfinite(s.y[k])) continue;
@@ -87,10 +91,11 @@ std::string line_chart_svg(const LineChart& c) {
     << escape_xml(c.y_label) << "</text>\n";
   s << "<path d=\"M" << num(left) << ' ' << num(top) << "V" << num(top + plot_h) << "H"
     << num(left + plot_w) << "\" stroke=\"#000000\" fill=\"none\"/>\n";
-  if (std::isfinite(c.reference)) {
-    s << "<line x1=\"" << num(left) << "\" y1=\"" << num(y_of(c.reference)) << "\" x2=\""
-      << num(left + plot_w) << "\" y2=\"" << num(y_of(c.reference))
-      << "\" stroke=\"#000000\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"/>\n";
+  if (y_ref || x_ref) {
+    const double x1 = x_ref ? x_of(c.reference) : left, x2 = x_ref ? x1 : left + plot_w;
+    const double y1 = x_ref ? top : y_of(c.reference), y2 = x_ref ? top + plot_h : y1;
+    s << "<line x1=\"" << num(x1) << "\" y1=\"" << num(y1) << "\" x2=\"" << num(x2) << "\" y2=\""
+      << num(y2) << "\" stroke=\"#000000\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"/>\n";
   }
   // Lines: faint ones first, so that the backend's own line is on top.
   for (int pass = 0; pass < 2; ++pass) {

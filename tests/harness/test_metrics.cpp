@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "bench/harness/error_histogram.hpp"
 #include "bench/harness/metrics.hpp"
 
 namespace bathbench::harness {
@@ -365,6 +366,29 @@ TEST(Metrics, GroundTruthCorrespondencesUseBackPointsWithAFace) {
   EXPECT_THROW(ground_truth_correspondences(frame, a, other), std::invalid_argument);
   frame.face[0] = 5;
   EXPECT_THROW(ground_truth_correspondences(frame, a, b), std::invalid_argument);
+}
+
+// Path point errors in 0.5 mm bins: the length of the normal and tangential parts, NaN left out,
+// everything past 200 mm in the last bin, the counts cut after the last non-empty bin.
+TEST(ErrorHistogram, BinsTheLengthOfEachPointsErrorAndKeepsTheTail) {
+  ErrorHistogram h;
+  PathError e;
+  e.normal_m = {0.0003, 0.003, NAN, 0.0};
+  e.tangential_m = {0.0004, 0.004, 0.001, 1.0};  // 0.5 mm, 5 mm, (no error), 1000 mm
+  h.add(e);
+  h.add_mm(0.49);
+  EXPECT_EQ(h.total(), 4);
+  const nlohmann::json j = h.to_json();
+  EXPECT_EQ(j.at("bin_mm"), 0.5);
+  const auto counts = j.at("counts").get<std::vector<long long>>();
+  ASSERT_EQ(counts.size(), std::size_t(ErrorHistogram::kBins));  // the 1 m error is in the last
+  EXPECT_EQ(counts[0], 1);                                       // 0.49 mm
+  EXPECT_EQ(counts[1], 1);                                       // 0.5 mm: [0.5, 1.0)
+  EXPECT_EQ(counts[10], 1);                                      // 5 mm
+  EXPECT_EQ(counts.back(), 1);
+  ErrorHistogram small;
+  small.add_mm(1.2);
+  EXPECT_EQ(small.to_json().at("counts").size(), 3u);  // bins 0, 1 empty, bin 2 holds 1.2 mm
 }
 
 }  // namespace
