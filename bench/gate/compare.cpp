@@ -64,6 +64,17 @@ Value median_field(const Cell& cell, const char* key) {
   return median_of(cell, [key](const json& run) { return number(run, key); });
 }
 
+// The share of a cell's records whose boolean `flag` is true (the perturbation protocol's
+// `success`); none for an empty cell.
+Value share_true(const Cell& cell, const char* flag) {
+  if (cell.runs.empty()) return std::nullopt;
+  const auto n = std::count_if(cell.runs.begin(), cell.runs.end(), [flag](const json& run) {
+    const auto it = run.find(flag);
+    return it != run.end() && it->is_boolean() && it->get<bool>();
+  });
+  return double(n) / double(cell.runs.size());
+}
+
 Value floor_gap(const json& run) {
   const Value rmse = number(run, "rmse_mm"), floor = number(run, "floor_rmse_mm");
   return rmse && floor ? Value(*rmse - *floor) : std::nullopt;
@@ -442,6 +453,10 @@ Comparison compare_results(const json& baseline, const json& current, const Tole
           info_row("seg_iou", median_field(b, "seg_iou"), median_field(c, "seg_iou"), 3, ""));
       out.cells.push_back(std::move(cell));
       continue;
+    }
+    if (b.key.protocol == "perturbation") {  // the starts that still reach the floor (issue 13)
+      cell.rows.push_back(share_row("reached_floor_share", share_true(b, "success"),
+                                    share_true(c, "success"), tol));
     }
     for (const char* key : {"rmse_mm", "rmse_x_mm", "rmse_y_mm", "rmse_z_mm"}) {
       cell.rows.push_back(accuracy_row(key, median_field(b, key), median_field(c, key), tol));

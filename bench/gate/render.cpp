@@ -56,8 +56,8 @@ std::string render_markdown(const Comparison& c) {
       << " and " << percent(t.rmse_rel) << "; speed regressed when the ratio to `"
       << t.speed_reference << "` grows by more than " << percent(t.speed_rel)
       << (t.speed_reference == "none" ? " (absolute seconds)" : "")
-      << "; the path's within-tolerance share (scene, session) regressed when it drops by more "
-         "than "
+      << "; the path's within-tolerance share (scene, session) and the share of perturbed "
+         "starts reaching the floor regressed when they drop by more than "
       << percent(t.share_abs)
       << " (absolute); any drop in success rate or a repeat that was ok and now fails is a "
          "regression\n";

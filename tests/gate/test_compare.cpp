@@ -142,6 +142,27 @@ TEST(GateCompare, SessionWithinShareAndWorstFrameAreRegressions) {
   EXPECT_THROW(check_results(current, "x.json"), std::invalid_argument);
 }
 
+// The perturbation protocol's cells (issue 13): the share of starts that reach the rigid floor
+// is gated beside the RMSE of the draws; one draw that no longer succeeds is a regression.
+TEST(GateCompare, PerturbationStartsThatNoLongerReachTheFloorAreARegression) {
+  json baseline = with_protocol_cells(make_results(), "perturbation", {{"success", true}});
+  EXPECT_EQ(compare(baseline, baseline).regressions(), 0);
+  EXPECT_EQ(
+      row_of(compare(baseline, baseline), "icp", "tilt", "perturbation", "reached_floor_share")
+          .current,
+      1.0);
+  json current = baseline;
+  bool first = true;
+  edit_cell(current, "icp", "tilt", "perturbation", [&](json& r) {
+    if (first) r["success"] = false;  // one draw of the cell
+    first = false;
+  });
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(row_of(c, "icp", "tilt", "perturbation", "reached_floor_share").verdict,
+            Verdict::kRegressed);
+  EXPECT_EQ(c.regressions(), 1);
+}
+
 // A tracking path falling from ~100 % to 35 % within tolerance on the frames after the
 // reference (the arch regression of issue 13) fails the gate, and so does its RMSE.
 TEST(GateCompare, ScoredPathShareFallingToAThirdIsARegression) {
