@@ -264,7 +264,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
     Eigen::Isometry3d T_k_0 = Eigen::Isometry3d::Identity();
     Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
     StageTimes stage_sum;
-    std::vector<double> latency, frame_rmse;
+    std::vector<double> latency, frame_rmse, frame_floor;
     double cpu_s = 0.0;
     std::vector<int> frame_index;
     std::string status = "ok";
@@ -299,7 +299,9 @@ std::vector<json> run_track(const ProtocolContext& c) {
       latency.push_back(run.runtime_s);
       cpu_s += run.cpu_s;
       frame_index.push_back(index[k]);
-      frame_rmse.push_back(evaluate_pair(truth[k], T_k_0, info.T_chair_camera, {}, {}).rmse_mm);
+      const PairMetrics at_k = evaluate_pair(truth[k], T_k_0, info.T_chair_camera, {}, {});
+      frame_rmse.push_back(at_k.rmse_mm);
+      frame_floor.push_back(at_k.floor_rmse_mm);
     }
     double total_s = 0.0;
     for (double t : latency) total_s += t;
@@ -314,11 +316,15 @@ std::vector<json> run_track(const ProtocolContext& c) {
     record["stages_s"] = stages_json(stage_sum, total_s);
     record["latency_median_s"] = median(latency);
     record["latency_p95_s"] = percentile(latency, 0.95);
+    record["latency_p99_s"] = percentile(latency, 0.99);
     record["frame_index"] = frame_index;
     record["frame_latency_s"] = latency;
     json rmse = json::array();
     for (double value : frame_rmse) rmse.push_back(number_or_null(value));
     record["frame_rmse_mm"] = rmse;
+    json floor = json::array();
+    for (double value : frame_floor) floor.push_back(number_or_null(value));
+    record["frame_floor_rmse_mm"] = floor;
     put_metrics(record, evaluate_pair(truth[last], T_k_0, info.T_chair_camera, clouds[0].points,
                                       clouds[last].points));
     records.push_back(record);

@@ -9,6 +9,7 @@ namespace bathbench::harness {
 std::vector<Cell> build_matrix(const Suite& suite) {
   std::vector<Cell> cells;
   int index = 0;
+  const std::vector<std::string> no_names;
   // A sequence that names its protocols has no cells of the others (indices stay on the grid).
   const auto runs_protocol = [&](int s, const std::string& protocol) {
     const auto& only = suite.sequences[s].protocols;
@@ -22,9 +23,10 @@ std::vector<Cell> build_matrix(const Suite& suite) {
         continue;
       }
       for (int v = 0; v < static_cast<int>(suite.variants.size()); ++v, ++index) {
+        const auto& names = only == suite.protocol_variants.end() ? no_names : only->second;
         if (only != suite.protocol_variants.end() &&
-            std::find(only->second.begin(), only->second.end(), suite.variants[v].variant) ==
-                only->second.end()) {
+            std::none_of(names.begin(), names.end(),
+                         [&](const std::string& n) { return suite.variants[v].named(n); })) {
           continue;
         }
         cells.push_back({index, s, v, protocol});

@@ -71,20 +71,26 @@ json base_record(const Cell& cell, const SequenceSpec& spec, const SequenceSourc
   // The threads the backend ran on: its own setting where it has one (a variant may set it).
   if (has_setting(backend, "threads"))
     threads = std::stoi(backend.settings().find("threads").get());
-  return {
+  json record = {
       {"cell", cell.index},          {"backend", variant.backend}, {"variant", variant.variant},
       {"label", backend.label()},    {"settings", settings},       {"scenario", info.name},
       {"subject", subject},          {"posture", info.posture},    {"protocol", cell.protocol},
       {"seed", seed_of(spec, info)}, {"sequence", spec.to_json()}, {"threads", threads},
   };
+  if (!variant.sweep.empty()) {  // a sweep point (issue 15): its sweep and its own settings
+    record["sweep"] = variant.sweep;
+    record["sweep_point"] = variant.point;
+  }
+  return record;
 }
 
 }  // namespace
 
 VariantSpec variant_of(const Suite& suite, const Cell& cell) {
   if (!cell.baseline) return suite.variants.at(cell.variant);
-  const std::string& name = suite.baselines.at(cell.variant);
-  return {name, name, {}};
+  VariantSpec baseline;
+  baseline.variant = baseline.backend = suite.baselines.at(cell.variant);
+  return baseline;
 }
 
 void check_suite(const Suite& suite) {
@@ -99,7 +105,7 @@ void check_suite(const Suite& suite) {
   for (const auto& [protocol, names] : suite.protocol_variants) {
     for (const auto& name : names) {
       const bool known = std::any_of(suite.variants.begin(), suite.variants.end(),
-                                     [&](const VariantSpec& v) { return v.variant == name; });
+                                     [&](const VariantSpec& v) { return v.named(name); });
       if (!known) {
         throw std::invalid_argument(suite.file + ": protocol_variants." + protocol + ": '" + name +
                                     "' is not a variant of the suite");

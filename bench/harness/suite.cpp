@@ -320,7 +320,7 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
       if (variants[i].is_string()) {
         v.backend = v.variant = variants[i].get<std::string>();
       } else {
-        r.only_keys(variants[i], key, {"variant", "backend", "set"});
+        r.only_keys(variants[i], key, {"variant", "backend", "set", "sweep"});
         if (!variants[i].contains("backend")) r.fail(key + ".backend", "is required");
         v.backend = r.text(variants[i]["backend"], key + ".backend");
         v.variant = variants[i].contains("variant")
@@ -328,10 +328,35 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
                         : v.backend;
         if (variants[i].contains("set")) v.set = r.overrides(variants[i]["set"], key + ".set");
       }
+      if (v.variant.find('@') != std::string::npos) {
+        r.fail(key + ".variant", "'" + v.variant + "': '@' is kept for sweep points");
+      }
       if (!seen.insert(v.variant).second) {
         r.fail(key + ".variant", "'" + v.variant + "' appears twice (name variants apart)");
       }
-      suite.variants.push_back(v);
+      if (!variants[i].is_object() || !variants[i].contains("sweep")) {
+        suite.variants.push_back(v);
+        continue;
+      }
+      const json& sweep = variants[i]["sweep"];
+      if (!sweep.is_array() || sweep.empty() || sweep.size() > 1000) {
+        r.fail(key + ".sweep", "must be an array of 1 to 1000 settings objects");
+      }
+      for (std::size_t k = 0; k < sweep.size(); ++k) {
+        const std::string at = key + ".sweep[" + std::to_string(k) + "]";
+        VariantSpec point = v;
+        point.sweep = v.variant;
+        point.point = r.overrides(sweep[k], at);
+        if (point.point.empty()) r.fail(at, "must set at least one setting");
+        std::string name;
+        for (const auto& [name_k, value] : point.point) {
+          point.set[name_k] = value;
+          name += (name.empty() ? "" : ",") + name_k + "=" + value;
+        }
+        point.variant = v.variant + "@" + name;
+        if (!seen.insert(point.variant).second) r.fail(at, "'" + name + "' appears twice");
+        suite.variants.push_back(point);
+      }
     }
   } else {
     r.fail("variants", "must be a non-empty array or \"all\"");
@@ -341,6 +366,10 @@ Suite parse_suite(const json& j, const std::string& file, const std::string& out
 
 int SessionOptions::stride_for(const std::string& variant, const std::string& backend) const {
   if (const auto it = stride.find(variant); it != stride.end()) return it->second;
+  // A sweep point ("name@key=value") takes its sweep's stride.
+  if (const auto at = variant.find('@'); at != std::string::npos) {
+    if (const auto it = stride.find(variant.substr(0, at)); it != stride.end()) return it->second;
+  }
   if (const auto it = stride.find(backend); it != stride.end()) return it->second;
   return 1;
 }
@@ -358,7 +387,11 @@ Suite load_suite(const std::string& path, const std::string& out_dir) {
 void expand_all_variants(Suite& suite, const std::vector<std::string>& backend_names) {
   if (!suite.all_variants) return;
   suite.variants.clear();
-  for (const auto& name : backend_names) suite.variants.push_back({name, name, {}});
+  for (const auto& name : backend_names) {
+    VariantSpec v;
+    v.variant = v.backend = name;
+    suite.variants.push_back(v);
+  }
   suite.all_variants = false;
 }
 
@@ -367,7 +400,7 @@ void filter_variants(Suite& suite, const std::vector<std::string>& names) {
   for (const auto& name : names) {
     const bool found =
         std::any_of(suite.variants.begin(), suite.variants.end(),
-                    [&](const auto& v) { return v.variant == name || v.backend == name; });
+                    [&](const auto& v) { return v.named(name) || v.backend == name; });
     if (!found) {
       throw std::invalid_argument("--backends: '" + name + "' is not a variant or backend of " +
                                   suite.file);
@@ -375,8 +408,10 @@ void filter_variants(Suite& suite, const std::vector<std::string>& names) {
   }
   std::vector<VariantSpec> kept;
   for (const auto& v : suite.variants) {
-    if (std::find(names.begin(), names.end(), v.variant) != names.end() ||
-        std::find(names.begin(), names.end(), v.backend) != names.end()) {
+    const bool picked = std::any_of(names.begin(), names.end(), [&](const std::string& name) {
+      return v.named(name) || v.backend == name;
+    });
+    if (picked) {
       kept.push_back(v);
     }
   }

@@ -24,11 +24,19 @@ struct SequenceSpec {
   std::string label() const;  ///< short, for the progress bar
 };
 
-/// A backend under a name: {"variant": "paper_fast", "backend": "paper", "set": {...}}.
+/// A backend under a name: {"variant": "paper_fast", "backend": "paper", "set": {...}}. A
+/// variant with a "sweep" (a list of settings objects, issue 15) stands for one variant per
+/// point, named "<variant>@key=value,...", each with its point's settings over the variant's.
 struct VariantSpec {
   std::string variant;
   std::string backend;
   Overrides set;
+  std::string sweep;  ///< the swept variant's name ("" when not a sweep point)
+  Overrides point;    ///< the sweep point's own settings
+  /// The variant's name, or the name of the sweep it belongs to.
+  bool named(const std::string& name) const {
+    return variant == name || (!sweep.empty() && sweep == name);
+  }
 };
 
 struct TrackOptions {

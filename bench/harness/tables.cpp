@@ -1,5 +1,7 @@
 #include "bench/harness/tables.hpp"
 
+#include "reports/html/fronts.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "bench/harness/protocols.hpp"  // median
 #include "bench/harness/table_format.hpp"
 #include "datasets/io/atomic_file.hpp"
+#include "reports/html/fronts.hpp"
 
 namespace bathbench::harness {
 namespace {
@@ -495,7 +498,8 @@ Table path_table(const json& results) {
 namespace {
 
 constexpr const char* kTableNames[] = {"table1_runtime", "table2_rmse",    "table_track",
-                                       "table3_path",    "table4_session", "table5_perturbation"};
+                                       "table3_path",    "table4_session", "table5_perturbation",
+                                       "table6_fronts"};
 
 void write_table(const std::filesystem::path& dir, const char* name, const Table& table) {
   write_file_atomically((dir / (std::string(name) + ".md")).string(), table.markdown);
@@ -513,6 +517,7 @@ void write_tables(const std::string& out_dir, const json& results) {
   if (has_protocol(results, "session")) write_table(dir, kTableNames[4], session_table(results));
   if (has_protocol(results, "perturbation"))
     write_table(dir, kTableNames[5], perturbation_table(results));
+  if (report::has_sweep(results)) write_table(dir, kTableNames[6], fronts_table(results));
 }
 
 std::vector<std::string> table_file_names() {

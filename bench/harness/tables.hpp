@@ -32,6 +32,9 @@ Table session_table(const nlohmann::json& results);
 /// Table 5, perturbation protocol (perturbation_table.cpp): per sequence x backend the share of
 /// perturbed starts that reached the rigid floor plus the margin, by angle and by offset.
 Table perturbation_table(const nlohmann::json& results);
+/// Table 6, accuracy-latency fronts (fronts_table.cpp; written when the run has sweeps): every
+/// variant and sweep point per protocol, the fronts, and each backend's speed at equal accuracy.
+Table fronts_table(const nlohmann::json& results);
 bool has_protocol(const nlohmann::json& results, const std::string& protocol);
 
 /// Writes table1_runtime.{md,csv}, table2_rmse.{md,csv} and (with track runs)

@@ -14,7 +14,10 @@ add_library(bathbench_report
   ${CMAKE_CURRENT_LIST_DIR}/line_chart.cpp
   ${CMAKE_CURRENT_LIST_DIR}/session_charts.cpp
   ${CMAKE_CURRENT_LIST_DIR}/distribution_charts.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/perturbation_charts.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/perturbation_charts.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/record_fields.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fronts.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fronts_charts.cpp)
 target_include_directories(bathbench_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bathbench_report
   PUBLIC bathbench_render nlohmann_json::nlohmann_json Eigen3::Eigen

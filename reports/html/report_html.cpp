@@ -10,6 +10,7 @@
 
 #include "datasets/io/atomic_file.hpp"
 #include "reports/html/distribution_charts.hpp"
+#include "reports/html/fronts_charts.hpp"
 #include "reports/html/markdown.hpp"
 #include "reports/html/perturbation_charts.hpp"
 #include "reports/html/session_charts.hpp"
@@ -438,9 +439,11 @@ std::string report_html(const std::string& out_dir, const json& results,
     << " postures. Times in seconds, distances in millimetres.</p>\n";
   const std::string distributions = distribution_charts_section(results);
   const std::string perturbation = perturbation_charts_section(results);
+  const std::string fronts = fronts_charts_section(results);
   const std::string sessions = session_charts_section(results);
   s << "<nav><a href=\"#tables\">Tables</a><a href=\"#charts\">Charts</a>"
     << (distributions.empty() ? "" : "<a href=\"#distributions\">Distributions</a>")
+    << (fronts.empty() ? "" : "<a href=\"#fronts\">Fronts</a>")
     << (perturbation.empty() ? "" : "<a href=\"#perturbation\">Perturbation</a>")
     << (sessions.empty() ? "" : "<a href=\"#sessions\">Sessions</a>")
     << "<a href=\"#figures\">Figures</a><a href=\"#failures\">Failed runs</a><a "
@@ -449,8 +452,8 @@ std::string report_html(const std::string& out_dir, const json& results,
     s << "<p><strong>Note:</strong> the paper never defines its 3Dcs-ICP; bathbench reads it as "
          "3D Shape Context (3DSC) descriptors + SAC-IA + ICP.</p>\n";
   }
-  s << tables_section(out_dir, g) << charts_section(g) << distributions << perturbation << sessions
-    << figures_section(find_figures(out_dir, g), options) << failures_section(results)
+  s << tables_section(out_dir, g) << charts_section(g) << fronts << distributions << perturbation
+    << sessions << figures_section(find_figures(out_dir, g), options) << failures_section(results)
     << meta_section(results) << "</body>\n</html>\n";
   return s.str();
 }

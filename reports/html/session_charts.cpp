@@ -6,20 +6,13 @@
 #include <vector>
 
 #include "reports/html/line_chart.hpp"
+#include "reports/html/record_fields.hpp"
 #include "reports/html/svg_chart.hpp"
 
 namespace bathbench::report {
 namespace {
 
 using nlohmann::json;
-
-std::vector<double> series(const json& r, const char* key) {
-  std::vector<double> out;
-  const auto it = r.find(key);
-  if (it == r.end() || !it->is_array()) return out;
-  for (const json& v : *it) out.push_back(v.is_number() ? v.get<double>() : NAN);
-  return out;
-}
 
 std::string str(const json& r, const char* key) {
   return r.value(key, std::string());
@@ -28,8 +21,8 @@ std::string str(const json& r, const char* key) {
 LineSeries line(const json& r, const char* key, double scale, bool faint) {
   LineSeries l;
   l.name = str(r, "variant");
-  l.x = series(r, "frame_time_s");
-  l.y = series(r, key);
+  l.x = record_series(r, "frame_time_s");
+  l.y = record_series(r, key);
   for (double& y : l.y) y *= scale;
   l.faint = faint;
   return l;

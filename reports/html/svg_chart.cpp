@@ -9,7 +9,9 @@
 namespace bathbench::report {
 namespace {
 
-std::string num(double v, int digits = 1) { return svg_number(v, digits); }
+std::string num(double v, int digits = 1) {
+  return svg_number(v, digits);
+}
 
 }  // namespace
 

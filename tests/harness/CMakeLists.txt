@@ -10,6 +10,7 @@ if(TARGET bathbench_harness)
     bathbench_test(test_harness_scene SOURCES test_scene_protocol.cpp LIBS bathbench_harness)
     bathbench_test(test_harness_session SOURCES test_session_protocol.cpp LIBS bathbench_harness)
     bathbench_test(test_harness_perturbation SOURCES test_perturbation.cpp LIBS bathbench_harness)
+    bathbench_test(test_harness_sweeps SOURCES test_sweeps.cpp LIBS bathbench_harness)
     if(TARGET bathbench)
       bathbench_test(test_harness_subject_suites SOURCES test_subject_suites.cpp
                      LIBS bathbench_harness bathbench_sequence bathbench_body)

@@ -90,12 +90,15 @@ TEST(Perturbation, DoingNothingSucceedsOnlyFromTheAnswerAndTheOracleEverywhere) 
     SCOPED_TRACE(v + " " + std::to_string(angle) + " " + std::to_string(offset));
     EXPECT_EQ(r.at("protocol"), "perturbation");
     ASSERT_TRUE(r.at("rmse_mm").is_number());
-    if (v == "rigid_oracle") EXPECT_TRUE(r.at("success").get<bool>());
+    if (v == "rigid_oracle") {
+      EXPECT_TRUE(r.at("success").get<bool>());
+    }
     // Doing nothing from the answer is the answer; from 30 degrees or 100 mm it is far off.
     if (v == "identity") {
       EXPECT_EQ(r.at("success").get<bool>(), angle == 0.0 && offset == 0.0);
-      if (angle == 0.0 && offset == 0.0)
+      if (angle == 0.0 && offset == 0.0) {
         EXPECT_NEAR(r.at("rmse_mm").get<double>(), r.at("floor_rmse_mm").get<double>(), 1e-6);
+      }
     }
     if (v == "icp" && angle == 0.0 && offset == 0.0) icp_near += r.at("success").get<bool>();
   }
