@@ -1,7 +1,8 @@
 // `bathbench merge A.json B.json ... --out DIR`: joins the results of a suite's shards and
 // writes results.json, the tables and the report as `run` does. The images a shard drew while
 // it ran (the scene protocol's) are copied from beside its results.json; the pair figures are
-// drawn again from the merged runs.
+// drawn again from the merged runs. A missing or unfinished shard is an error naming it (exit
+// 2) unless --partial.
 #include <filesystem>
 #include <iostream>
 
@@ -44,6 +45,8 @@ int cmd_merge(const Args& args) {
   }
   ArgParser parser("merge", "A.json B.json ... --out DIR");
   parser.option("out", "output folder: results.json, tables, report", true);
+  parser.flag("partial",
+              "merge even with shards missing or stopped early (listed in meta, complete: false)");
   if (!parser.parse(options)) return 0;
   if (files.empty()) throw std::invalid_argument("merge: give at least one results.json");
   const std::string out = *parser.get("out");
@@ -51,14 +54,14 @@ int cmd_merge(const Args& args) {
 
   std::vector<nlohmann::json> parts;
   for (const auto& file : files) parts.push_back(harness::read_results(file));
-  const nlohmann::json merged = harness::merge_results(parts, files);
+  const nlohmann::json merged = harness::merge_results(parts, files, parser.has("partial"));
   harness::StagedOutput staged(out, harness::run_output_names());
   for (const auto& file : files) copy_part_images(file, staged.path());
   harness::write_run_outputs(staged.path(), merged);
   staged.publish();
   std::cerr << "merged " << merged.at("runs").size() << " runs from " << files.size()
             << " file(s) into " << out << "/results.json"
-            << (merged.at("meta").value("complete", false) ? "" : " (incomplete: shards missing)")
+            << (merged.at("meta").value("complete", false) ? "" : " (incomplete: see meta)")
             << "\n";
   return 0;
 }

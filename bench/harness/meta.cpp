@@ -1,5 +1,7 @@
 #include "bench/harness/meta.hpp"
 
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
 #include <ctime>
@@ -34,6 +36,13 @@ std::string cpu_model() {
     }
   }
   return "unknown";
+}
+
+// The node a shard ran on (Slurm spreads an array over many): timings compare within one.
+std::string host_name() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
 }
 
 std::string utc_now() {
@@ -79,6 +88,7 @@ nlohmann::json collect_meta(const MetaInput& in) {
       {"cxx_flags", BATHBENCH_BUILD_FLAGS},
       {"build_type", BATHBENCH_BUILD_TYPE},
       {"threads", in.threads},
+      {"host", host_name()},
       {"cpu_model", cpu_model()},
       {"hardware_threads", std::thread::hardware_concurrency()},
       {"date", utc_now()},

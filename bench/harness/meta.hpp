@@ -22,7 +22,8 @@ struct MetaInput {
 };
 
 /// Git revision (`git rev-parse HEAD` at run time in the source tree, else the one CMake saw at
-/// configure time), compiler, flags, build type, CPU model, date (UTC) and the inputs above.
+/// configure time), compiler, flags, build type, host name, CPU model, date (UTC) and the inputs
+/// above.
 nlohmann::json collect_meta(const MetaInput& input);
 
 /// The work tree at `source_dir`: its HEAD revision ("" outside a work tree) and whether a

@@ -206,11 +206,64 @@ TEST(Run, TwoShardsMergeIntoTheWholeRun) {
   const json merged = merge_results({b, a}, {"b.json", "a.json"});  // any order
   EXPECT_EQ(without_times(merged.at("runs")).dump(), without_times(whole.at("runs")).dump());
   EXPECT_EQ(merged.at("meta").at("complete"), true);
-  EXPECT_EQ(merge_results({a}, {"a.json"}).at("meta").at("complete"), false);  // half missing
+  EXPECT_EQ(merged.at("meta").at("parts").size(), 2u);
+  EXPECT_EQ(merged.at("meta").at("parts")[0].at("host"), a.at("meta").at("host"));
   EXPECT_THROW(merge_results({a, a}, {"a.json", "a.json"}), std::invalid_argument);
   json other = b;
   other["meta"]["suite"]["content"]["repeats"] = 3;
   EXPECT_THROW(merge_results({a, other}, {"a.json", "other.json"}), std::invalid_argument);
+}
+
+// The message merge_results throws, "" when it does not.
+std::string merge_error(const std::vector<json>& parts, const std::vector<std::string>& names) {
+  try {
+    merge_results(parts, names);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Run, MergeNamesMissingAndUnfinishedShards) {
+  const Suite suite = fake_suite(
+      R"([{"scenario": "fake", "set": {"frames": 3}},
+          {"scenario": "fake", "set": {"frames": 3, "bend_mm": 4}}])",
+      R"(["pair", "track"])");
+  std::vector<json> shard(3);
+  for (int k = 1; k <= 3; ++k) {
+    RunOptions options = quiet();
+    options.shard = {k, 3};
+    shard[k - 1] = run_suite(suite, options, open_fake).results;
+  }
+  EXPECT_EQ(merge_error(shard, {"1.json", "2.json", "3.json"}), "");
+  // Shard 2 of 3 absent: named, whatever the order of the others.
+  const std::string missing = merge_error({shard[2], shard[0]}, {"3.json", "1.json"});
+  EXPECT_NE(missing.find("shards missing: 2/3"), std::string::npos) << missing;
+  // Shard 3 stopped by a signal (meta.complete false, its last cell's records gone).
+  json stopped = shard[2];
+  stopped["meta"]["complete"] = false;
+  stopped["runs"].erase(stopped["runs"].end() - 1);
+  const std::string unfinished = merge_error({shard[0], shard[1], stopped}, {"1", "2", "3.json"});
+  EXPECT_NE(unfinished.find("3/3 (3.json)"), std::string::npos) << unfinished;
+  EXPECT_EQ(unfinished.find("missing"), std::string::npos) << unfinished;
+  // --partial merges what is there and lists what is not.
+  const json some = merge_results({shard[0], stopped}, {"1.json", "3.json"}, true);
+  EXPECT_EQ(some.at("meta").at("complete"), false);
+  EXPECT_EQ(some.at("meta").at("missing_shards"), json::array({"2/3"}));
+  EXPECT_EQ(some.at("meta").at("incomplete_shards"), json::array({"3/3 (3.json)"}));
+  EXPECT_EQ(some.at("runs").size(), shard[0].at("runs").size() + stopped.at("runs").size());
+  // Another split, or the same shard twice, is refused.
+  json other_split = shard[1];
+  other_split["meta"]["shard"] = "2/4";
+  EXPECT_NE(merge_error({shard[0], other_split}, {"1.json", "x.json"}).find("another split"),
+            std::string::npos);
+  EXPECT_NE(merge_error({shard[0], shard[0]}, {"1.json", "1b.json"}).find("in two parts"),
+            std::string::npos);
+  // A merged file merges again (its meta.shards count), alone or not at all with a shard of it.
+  const json whole = merge_results(shard, {"1.json", "2.json", "3.json"});
+  EXPECT_EQ(merge_error({whole}, {"merged.json"}), "");
+  EXPECT_NE(merge_error({whole, shard[1]}, {"merged.json", "2.json"}).find("in two parts"),
+            std::string::npos);
 }
 
 TEST(Run, ABackendThatThrowsIsAFailedRunAndTheSuiteGoesOn) {
