@@ -1,0 +1,187 @@
+#!/usr/bin/env bash
+# The Slurm path, end to end, on this machine (issue 20; CI runs it from .ci/run). Brings up a
+# one-node cluster from Debian's packages (installed when missing: slurm-wlm, munge; needs
+# root) — munged, slurmctld and slurmd started here with a generated slurm.conf in a temporary
+# folder, no systemd — then:
+#   1. submit.sh runs tests/slurm/tiny_suite.json as 3 shards (2 at a time on the 2 CPUs);
+#   2. shard 2 is cancelled mid-run (scancel: SIGTERM, SIGKILL KillWait s later, as at a time
+#      limit): it must keep the runs it finished (complete: false, exit 143) and the merge
+#      after the array must fail naming it;
+#   3. resume.sh resubmits shard 2 alone and a merge;
+#   4. the merged results.json must equal a single-process run of the suite apart from time,
+#      host and split fields (scripts/slurm/same_results.py says which and why);
+#   5. a second resume.sh has nothing to do.
+# Everything it started is stopped on exit, failed or not. About 1-2 minutes on 2 cores.
+#   BUILD_DIR=build  KEEP=1 (keep the temporary folder, its logs)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+repo=$(pwd)
+bathbench=$repo/${BUILD_DIR:-build}/bin/bathbench
+suite=$repo/tests/slurm/tiny_suite.json
+[[ -x $bathbench ]] || { echo "slurm test: $bathbench: not built (scripts/setup.sh)" >&2; exit 2; }
+
+packages=(slurm-wlm munge)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "slurm test: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+[[ $(id -u) -eq 0 ]] || { echo "slurm test: slurmd must run as root" >&2; exit 2; }
+
+tmp=$(mktemp -d /tmp/bathbench-slurm.XXXXXX)
+daemons=()
+cleanup() {
+  local rc=$?
+  set +e
+  # Jobs first, while slurmctld still answers (their processes end with them), then the
+  # daemons this script started, by pid.
+  if [[ -n ${SLURM_CONF:-} ]]; then
+    scancel --quiet --user=root 2>/dev/null || true
+    for _ in $(seq 60); do [[ -z $(squeue -h 2>/dev/null) ]] && break; sleep 0.5; done
+  fi
+  [[ -n ${single:-} ]] && kill "$single" 2>/dev/null && wait "$single" 2>/dev/null
+  for pid in "${daemons[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for pid in "${daemons[@]}"; do
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -KILL "$pid" 2>/dev/null || true
+  done
+  if ((rc != 0)); then
+    echo "slurm test: FAILED (exit $rc); logs in $tmp" >&2
+    tail -n 5 "$tmp"/*.log "$tmp"/out/logs/* 2>/dev/null >&2 || true
+  elif [[ -z ${KEEP:-} ]]; then
+    rm -rf "$tmp"
+  fi
+  exit "$rc"
+}
+trap cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
+fail() { echo "slurm test: $*" >&2; exit 1; }
+# wait_for SECONDS WHAT COMMAND...: polls COMMAND until it succeeds.
+wait_for() {
+  local limit=$1 what=$2 start=$SECONDS
+  shift 2
+  until "$@"; do
+    ((SECONDS - start < limit)) || fail "$what: not within $limit s"
+    sleep 0.2
+  done
+}
+# Two free TCP ports (bound together, so they differ), for slurmctld and slurmd.
+read -r ctld_port slurmd_port < <(python3 -c 'import socket
+s = [socket.socket() for _ in range(2)]
+for x in s: x.bind(("127.0.0.1", 0))
+print(*[x.getsockname()[1] for x in s])')
+
+# Munge: a fresh key, its socket in $tmp (--force: we are root).
+dd if=/dev/urandom of="$tmp/munge.key" bs=1024 count=1 status=none
+chmod 400 "$tmp/munge.key"
+munged --foreground --force --key-file="$tmp/munge.key" --socket="$tmp/munge.sock" \
+  --pid-file="$tmp/munged.pid" --seed-file="$tmp/munged.seed" >"$tmp/munged.log" 2>&1 &
+daemons+=($!)
+wait_for 10 "munged" test -S "$tmp/munge.sock"
+
+node=$(hostname -s)
+mkdir -p "$tmp/state" "$tmp/spool"
+cat >"$tmp/slurm.conf" <<EOF
+# One node, 2 one-CPU slots (CR_CPU), no cgroups, no accounting, no systemd.
+ClusterName=bathbench-test
+SlurmctldHost=$node(127.0.0.1)
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+CredType=cred/munge
+AuthInfo=socket=$tmp/munge.sock
+StateSaveLocation=$tmp/state
+SlurmdSpoolDir=$tmp/spool
+SlurmctldPidFile=$tmp/slurmctld.pid
+SlurmdPidFile=$tmp/slurmd.pid
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_CPU
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+JobCompType=jobcomp/none
+MpiDefault=none
+SwitchType=switch/none
+ReturnToService=2
+KillWait=20
+MinJobAge=3600
+NodeName=$node NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
+PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
+EOF
+export SLURM_CONF=$tmp/slurm.conf
+slurmctld -D -f "$SLURM_CONF" >"$tmp/slurmctld.log" 2>&1 &
+daemons+=($!)
+slurmd -D -f "$SLURM_CONF" -N "$node" >"$tmp/slurmd.log" 2>&1 &
+daemons+=($!)
+node_idle() { [[ $(sinfo -h -n "$node" -o %T 2>/dev/null) == idle ]]; }
+wait_for 60 "node $node idle" node_idle
+echo "slurm test: cluster up (node $node, $tmp)" >&2
+
+# The reference, one process, while the cluster works.
+"$bathbench" run --suite "$suite" --out "$tmp/single" --quiet 2>"$tmp/single.log" &
+single=$!
+
+out=$tmp/out
+scripts/slurm/submit.sh --suite "$suite" --out "$out" --shards 3 --time 10 | tee "$tmp/submit.txt"
+array=$(awk '/job array/ {print $NF}' "$tmp/submit.txt")
+merge=$(awk '/^merge: job/ {print $3}' "$tmp/submit.txt")
+[[ -n $array && -n $merge ]] || fail "submit.sh printed no job ids"
+
+# Shard 2 runs cells 1, 4, 7, 10, 13 (round-robin): 15 progress lines. Once 4 are logged (the
+# first cell whole and the next one's warm-up: icp, 2 timed pair runs to go) it is cancelled.
+ticks() {
+  local n
+  n=$(grep -c '^\[' "$out/logs/shard-2.$array.out" 2>/dev/null) || true
+  echo "${n:-0}"
+}
+started_4() { (($(ticks) >= 4)); }
+wait_for 120 "shard 2's first cell" started_4
+scancel "${array}_2"
+echo "slurm test: cancelled shard 2 after $(ticks) of its 15 runs" >&2
+gone() { [[ -z $(squeue -h -j "$1" 2>/dev/null) ]]; }
+wait_for 180 "the array and the merge" gone "$array,$merge"
+
+task2=$out/shards/2/task.txt
+grep -qx 'exit_code=143' "$task2" || fail "shard 2: not stopped by SIGTERM: $(cat "$task2")"
+python3 - "$out/shards/2/results.json" <<'EOF' || fail "shard 2 did not keep its finished runs"
+import json, sys
+meta, runs = (lambda r: (r["meta"], r["runs"]))(json.load(open(sys.argv[1])))
+assert meta["complete"] is False and meta["shard"] == "2/3", meta
+assert len(runs) >= 2 and runs[0]["cell"] == 1, [(r["cell"], r["repeat"]) for r in runs]
+print(f"slurm test: shard 2 kept {len(runs)} runs, complete: false", file=sys.stderr)
+EOF
+grep -q 'shards stopped before their end.*2/3' "$out"/logs/merge."$merge".out ||
+  fail "the merge did not name shard 2: $(cat "$out"/logs/merge."$merge".out)"
+[[ ! -e $out/results.json ]] || fail "the merge wrote results without shard 2"
+
+scripts/slurm/resume.sh "$out" | tee "$tmp/resume.txt"
+grep -q '^shard 2/3: incomplete' "$tmp/resume.txt" || fail "resume.sh did not redo shard 2 (alone)"
+(($(grep -c '^shard [0-9]*/3:' "$tmp/resume.txt") == 1)) || fail "resume.sh redid more than shard 2"
+array2=$(awk '/job array/ {print $NF}' "$tmp/resume.txt")
+merge2=$(awk '/^merge: job/ {print $3}' "$tmp/resume.txt")
+wait_for 180 "the resumed shard and merge" gone "$array2,$merge2"
+[[ -f $out/results.json ]] || fail "no merged results: $(cat "$out"/logs/merge."$merge2".out)"
+
+wait "$single" || fail "the single-process run failed: $(cat "$tmp/single.log")"
+single=""
+python3 scripts/slurm/same_results.py "$out/results.json" "$tmp/single/results.json"
+python3 - "$out/results.json" <<'EOF' || fail "merged meta"
+import json, sys
+meta = json.load(open(sys.argv[1]))["meta"]
+assert meta["complete"] is True and sorted(meta["shards"]) == ["1/3", "2/3", "3/3"], meta
+assert all(p["host"] and p["cpu_model"] for p in meta["parts"]), meta["parts"]
+EOF
+scripts/slurm/resume.sh "$out" | tee "$tmp/resume2.txt"
+grep -q 'nothing to do' "$tmp/resume2.txt" || fail "a second resume.sh did something"
+echo "slurm test: passed" >&2
