@@ -115,6 +115,7 @@ json merge_results(const std::vector<json>& parts, const std::vector<std::string
                          {"shard", meta.value("shard", "?")},
                          {"host", meta.value("host", json())},
                          {"cpu_model", meta.value("cpu_model", json())},
+                         {"calibration", meta.value("calibration", json())},  // per node
                          {"complete", part_complete},
                          {"runs", parts[p].at("runs").size()}});
     for (const json& run : parts[p].at("runs")) {

@@ -49,7 +49,9 @@ def differences(a, b, path=""):
                 yield f"{path}.{key}: only in {'B' if key not in a else 'A'}"
             else:
                 yield from differences(a[key], b[key], f"{path}.{key}")
-    elif isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
+    elif isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            yield f"{path}: {len(a)} entries != {len(b)}"
         for i, (x, y) in enumerate(zip(a, b)):
             yield from differences(x, y, f"{path}[{i}]")
     elif a != b or type(a) is not type(b):
