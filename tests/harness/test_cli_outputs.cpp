@@ -1,8 +1,8 @@
 // The built binary on bad --out folders and under SIGTERM / SIGINT (issue 16): exit 2 naming the
 // folder before any work; a signalled `generate` leaves nothing, a signalled `run` writes its
-// finished runs marked incomplete; no staging or temporary folder is left. The signal is sent
-// when the child shows progress (a file appears), so the test holds no timing threshold; the
-// 60 s wait only catches a hang.
+// finished runs marked incomplete, which `merge` refuses but with --partial; no staging or
+// temporary folder is left. The signal is sent when the child shows progress (a file appears),
+// so the test holds no timing threshold; the 60 s wait only catches a hang.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -188,6 +188,22 @@ TEST(CliOutputs, SigtermedRunWritesTheFinishedRunsMarkedIncomplete) {
   EXPECT_TRUE(fs::exists(out / "report.html"));
   EXPECT_FALSE(fs::exists(out / "images" / "stale.png"));
   EXPECT_FALSE(has_entry_starting(out, ".bathbench-staging."));
+
+  // merge names the unfinished shard and writes nothing (issue 20); --partial merges it.
+  const std::string part = (out / "results.json").string();
+  const fs::path merged = root / "merged";
+  EXPECT_EQ(run_binary({"merge", part, "--out", merged.string()}, log), 2) << text_of(log);
+  EXPECT_NE(text_of(log).find("stopped before their end (meta.complete false): 1/1 (" + part),
+            std::string::npos)
+      << text_of(log);
+  EXPECT_FALSE(fs::exists(merged));
+  EXPECT_EQ(run_binary({"merge", part, "--partial", "--out", merged.string()}, log), 0)
+      << text_of(log);
+  const nlohmann::json partial =
+      nlohmann::json::parse(read_file((merged / "results.json").string()));
+  EXPECT_EQ(partial["meta"]["complete"], false);
+  EXPECT_EQ(partial["meta"]["incomplete_shards"].size(), 1u);
+  EXPECT_EQ(partial["runs"].size(), results["runs"].size());
 }
 
 }  // namespace
