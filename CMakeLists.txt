@@ -16,6 +16,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BATHBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BATHBENCH_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(BATHBENCH_WERROR "Treat warnings in bathbench's own code as errors" OFF)
+# `bathbench import --realsense FILE.bag` (issue 18) needs Debian's ROS 1 bag and message
+# libraries (scripts/setup.sh installs them); OFF builds without it and the command says so.
+option(BATHBENCH_ROSBAG "RealSense .bag import with Debian's ROS 1 libraries" ON)
 # Hardening builds (issue 16; fuzz/README.md), each in a build folder of its own.
 option(BATHBENCH_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer, stop at the first error"
        OFF)

@@ -9,7 +9,9 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config git
           libpcl-dev pcl-tools libopen3d-dev libeigen3-dev nlohmann-json3-dev
           libosmesa6-dev libpng-dev libbenchmark-dev libgtest-dev
-          clang-14 libclang-rt-14-dev)  # the fuzz targets (scripts/fuzz.sh): clang and libFuzzer
+          clang-14 libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh): clang and libFuzzer
+          # RealSense .bag import (issue 18): Debian's ROS 1 bag reader and message headers
+          librosbag-storage-dev libsensor-msgs-dev libstd-msgs-dev libroscpp-core-dev)
 
 missing=()
 for p in "${packages[@]}"; do

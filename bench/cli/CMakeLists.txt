@@ -10,6 +10,10 @@ foreach(lib bathbench_io bathbench_recorded bathbench_body bathbench_sequence ba
   endif()
 endforeach()
 target_link_libraries(bathbench_cli PUBLIC nlohmann_json::nlohmann_json)
+if(TARGET bathbench_realsense_bag)
+  target_link_libraries(bathbench_cli PUBLIC bathbench_realsense_bag)
+  target_compile_definitions(bathbench_cli PRIVATE BATHBENCH_HAVE_ROSBAG)
+endif()
 
 add_executable(bathbench main.cpp)
 target_link_libraries(bathbench PRIVATE bathbench_cli bathbench_warnings)

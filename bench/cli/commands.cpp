@@ -12,6 +12,7 @@ int cmd_inspect(const Args& args);
 int cmd_plan(const Args& args);
 int cmd_compare(const Args& args);
 int cmd_population(const Args& args);
+int cmd_import(const Args& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -21,6 +22,7 @@ const std::vector<Command>& commands() {
       {"merge", "join the results.json of shards and rewrite the tables", cmd_merge},
       {"generate", "write a synthetic posture sequence (scenario + --set) to a folder",
        cmd_generate},
+      {"import", "a RealSense .bag recording as a sequence folder (no ground truth)", cmd_import},
       {"inspect", "summary of a sequence folder: frames, points, labels, ground truth",
        cmd_inspect},
       {"plan", "the scene-to-path pipeline over a sequence: paths and their errors", cmd_plan},

@@ -16,3 +16,12 @@ if(Open3D_FOUND)
   bathbench_test(test_io_open3d_interop SOURCES test_open3d_interop.cpp
                  LIBS bathbench_io Open3D::Open3D)
 endif()
+
+# RealSense .bag import (issue 18): bags written with the same ROS 1 libraries, then the command
+# line (import, run) on one.
+if(TARGET bathbench_realsense_bag AND TARGET bathbench)
+  bathbench_test(test_io_realsense_bag SOURCES test_realsense_bag.cpp
+                 LIBS bathbench_realsense_bag bathbench_ros1 bathbench_sequence
+                      nlohmann_json::nlohmann_json)
+  add_dependencies(test_io_realsense_bag bathbench)
+endif()

@@ -21,20 +21,12 @@ namespace {
 namespace fs = std::filesystem;
 using test::expect_same;
 using test::make_cloud;
+using test::error_of;
 using test::scratch_dir;
 
 void write_text(const fs::path& p, const std::string& text) {
   std::ofstream f(p, std::ios::binary);
   f << text;
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // ---- plain folders ----

@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 #include <cmath>
+#include <exception>
 #include <filesystem>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -73,6 +75,16 @@ inline void expect_same(const PointTable& a, const PointTable& b) {
   EXPECT_EQ(a.face, b.face);
   EXPECT_EQ(a.u, b.u);
   EXPECT_EQ(a.v, b.v);
+}
+
+/// The message of what `f` throws, "" when it throws nothing.
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace bathbench::test
