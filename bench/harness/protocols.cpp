@@ -216,6 +216,8 @@ std::vector<json> run_pair(const ProtocolContext& c) {
       record["cpu_s"] = run.cpu_s;
       record["stages_s"] = stages_json(run.result.stages, run.runtime_s);
       record["iterations"] = run.result.iterations;
+      // The backend's own fit (RMSE of its inlier correspondences): no ground truth needed.
+      if (c.baseline == nullptr) record["fitness_mm"] = number_or_null(run.result.fitness_m * 1e3);
       put_metrics(record, evaluate_pair(truth, run.result.T_target_source, info.T_chair_camera,
                                         source.points, target.points));
     }
@@ -258,7 +260,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
     Eigen::Isometry3d T_k_0 = Eigen::Isometry3d::Identity();
     Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
     StageTimes stage_sum;
-    std::vector<double> latency, frame_rmse;
+    std::vector<double> latency, frame_rmse, frame_nn;
     double cpu_s = 0.0;
     std::vector<int> frame_index;
     std::string status = "ok";
@@ -294,6 +296,10 @@ std::vector<json> run_track(const ProtocolContext& c) {
       cpu_s += run.cpu_s;
       frame_index.push_back(index[k]);
       frame_rmse.push_back(evaluate_pair(truth[k], T_k_0, info.T_chair_camera, {}, {}).rmse_mm);
+      // The step's fit to the next frame's surface (NN residual, no ground truth needed).
+      frame_nn.push_back(
+          evaluate_pair({}, increment, info.T_chair_camera, clouds[k - 1].points, clouds[k].points)
+              .nn_rmse_mm);
     }
     double total_s = 0.0;
     for (double t : latency) total_s += t;
@@ -313,6 +319,9 @@ std::vector<json> run_track(const ProtocolContext& c) {
     json rmse = json::array();
     for (double value : frame_rmse) rmse.push_back(number_or_null(value));
     record["frame_rmse_mm"] = rmse;
+    json nn = json::array();
+    for (double value : frame_nn) nn.push_back(number_or_null(value));
+    record["frame_nn_rmse_mm"] = nn;
     put_metrics(record, evaluate_pair(truth[last], T_k_0, info.T_chair_camera, clouds[0].points,
                                       clouds[last].points));
     records.push_back(record);

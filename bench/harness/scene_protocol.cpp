@@ -1,6 +1,7 @@
 #include "bench/harness/scene_protocol.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "algorithms/pipeline/pipeline_settings.hpp"
 #include "algorithms/pipeline/scene_pipeline.hpp"
@@ -74,6 +75,57 @@ void put_scored_frames(json& r, const SceneRun& run) {
   r["scored_worst_frame"] = worst;
 }
 
+// The path's fit to the surface of the frame it was moved onto, which needs no ground truth:
+// the nearest-neighbour RMSE from the path's points to that frame's measured points (all
+// finite ones; the path lies on the back, so its nearest measured points are the back's). Its
+// floor is about half the point spacing. Frame 0's is the path against the frame it was planned
+// on; the pooled figure and the worst frame are over the frames after it.
+void put_surface_fit(json& r, const SceneRun& run, const SequenceSource& sequence) {
+  json per_frame = json::array();
+  double sum_sq = 0.0, worst_mm = 0.0;
+  int scored = 0, worst = -1;
+  for (std::size_t k = 0; k < run.frames.size(); ++k) {
+    const SceneFrame& f = run.frames[k];
+    Points path;
+    for (const PathPoint& p : f.path_camera) path.push_back(p.position.cast<float>());
+    Points measured;
+    for (const Eigen::Vector3f& p : sequence.frame(f.index).xyz) {
+      if (p.allFinite()) measured.push_back(p);
+    }
+    const double rmse_mm = 1e3 * nn_rmse_m(path, measured);
+    per_frame.push_back(std::isfinite(rmse_mm) ? json(rmse_mm) : json());
+    if (k == 0 || !std::isfinite(rmse_mm)) continue;
+    sum_sq += rmse_mm * rmse_mm;
+    ++scored;
+    if (worst < 0 || rmse_mm > worst_mm) {
+      worst = f.index;
+      worst_mm = rmse_mm;
+    }
+  }
+  r["frame_path_surface_rmse_mm"] = per_frame;
+  r["path_surface_rmse_mm"] = scored > 0 ? json(std::sqrt(sum_sq / scored)) : json();
+  r["path_surface_worst_mm"] = scored > 0 ? json(worst_mm) : json();
+  r["path_surface_worst_frame"] = scored > 0 ? json(worst) : json();
+}
+
+// Without meshes (recorded data) the path error and, without labels, the segmentation score
+// have nothing to be measured against: null, not the 0 of an empty pool.
+void clear_ground_truth_fields(json& r, const SceneRun& run) {
+  for (const char* key :
+       {"path_rmse_mm", "path_max_mm", "path_normal_rmse_mm", "path_normal_max_mm",
+        "path_tangential_rmse_mm", "path_tangential_max_mm", "path_within_tolerance"}) {
+    r[key] = nullptr;
+  }
+  for (const char* key : {"frame_path_within_tolerance", "frame_path_normal_max_mm"}) {
+    r[key] = json(std::vector<json>(run.frames.size()));
+  }
+  bool labelled = false;
+  for (const SceneFrame& f : run.frames) labelled = labelled || f.has_truth;
+  if (!labelled) {
+    for (const char* key : {"seg_precision", "seg_recall", "seg_iou"}) r[key] = nullptr;
+  }
+}
+
 }  // namespace
 
 std::vector<json> run_scene(const ProtocolContext& c) {
@@ -135,6 +187,9 @@ std::vector<json> run_scene(const ProtocolContext& c) {
   record["frame_path_normal_max_mm"] = normal_max;
   record["frame_flagged"] = flagged;
   put_scored_frames(record, run);
+  record["ground_truth"] = c.sequence.info().has_meshes;
+  if (!c.sequence.info().has_meshes) clear_ground_truth_fields(record, run);
+  put_surface_fit(record, run, c.sequence);
   if (!c.out_dir.empty() && run.preset.ok) {
     const report::FigureLabel label{c.base.value("posture", ""), c.base.value("subject", ""),
                                     c.base.value("variant", ""), ""};

@@ -85,7 +85,14 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
   record["region"] = region_name(s.path.region);
   record["registers_onto"] = s.dynamic.chain ? "last accepted frame (Eqs. 20-23)" : "first frame";
   record["fps"] = info.fps;
-  if (!info.has_meshes) return failed(record, "session protocol: the sequence has no ground truth");
+  // Its figures (within tolerance, time out of it, drift) are the path against the true
+  // surface; recorded data has none to score against, and the scene protocol runs on it instead.
+  if (!info.has_meshes) {
+    record["ground_truth"] = false;
+    return failed(record,
+                  "session protocol: needs ground truth (the true meshes the path is scored "
+                  "against); this sequence has none, run the scene protocol on it instead");
+  }
   if (info.frame_count < 2) return failed(record, "session protocol: fewer than 2 frames");
   const auto time_of = [&](int j) {
     return info.frame_times_s.size() == static_cast<std::size_t>(info.frame_count)

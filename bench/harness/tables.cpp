@@ -158,6 +158,23 @@ double per_sequence_mean(const std::vector<const json*>& runs, const std::string
   return mean(medians);
 }
 
+// A record of a sequence without ground truth (recorded data): scene records say so, pair and
+// track records have no ground-truth correspondences (n_points 0).
+bool has_truth(const json& run) {
+  if (run.contains("ground_truth")) return run.value("ground_truth", false);
+  return run.value("n_points", 0) > 0;
+}
+
+bool none_has_truth(const std::vector<const json*>& runs) {
+  return std::none_of(runs.begin(), runs.end(), [](const json* r) { return has_truth(*r); });
+}
+
+// A ground-truth column: "n/a (no ground truth)" where the sequences have none, rather than a
+// dash that reads as a failed run.
+std::string gt_cell(double value, int digits, bool no_truth) {
+  return no_truth && !std::isfinite(value) ? "n/a (no ground truth)" : fixed(value, digits);
+}
+
 int count_ok(const std::vector<const json*>& runs) {
   int n = 0;
   for (const json* run : runs) n += run->value("status", "") == "ok" ? 1 : 0;
@@ -318,9 +335,10 @@ Table rmse_table(const json& results) {
       "nn_voxel_rmse_z_mm"};
   const std::size_t kOldKeys = 8;  // the CSV's first columns, in their old order
   std::map<std::string, std::map<std::string, Values>> rows;  // variant -> key -> per posture
+  std::map<std::string, bool> truth_seen;                     // variant -> any run with GT
   const auto emit = [&](const std::string& posture, const Column& c,
                         std::map<std::string, double> v, const std::string& counts, int ok, int n,
-                        bool baseline) {
+                        bool baseline, bool no_truth) {
     const double gap = v["rmse_mm"] - v["floor_rmse_mm"];
     std::optional<PaperRmse> paper;
     if (c.backend == "paper" && paper_rmse_mm().count(posture)) paper = paper_rmse_mm().at(posture);
@@ -333,9 +351,10 @@ Table rmse_table(const json& results) {
        << fixed(v["nn_voxel_rmse_z_mm"], 2) << " | " << paper_cell(&PaperRmse::rmse) << " | "
        << paper_cell(&PaperRmse::x) << " | " << paper_cell(&PaperRmse::y) << " | "
        << paper_cell(&PaperRmse::z) << " | " << fixed(v["nn_rmse_mm"], 2) << " | "
-       << fixed(v["rmse_mm"], 2) << " | " << fixed(v["rmse_normal_mm"], 2) << " | "
-       << fixed(v["rmse_tangential_mm"], 2) << " | " << fixed(v["floor_rmse_mm"], 2) << " | "
-       << fixed(gap, 2) << " | " << counts << " |\n";
+       << gt_cell(v["rmse_mm"], 2, no_truth) << " | " << gt_cell(v["rmse_normal_mm"], 2, no_truth)
+       << " | " << gt_cell(v["rmse_tangential_mm"], 2, no_truth) << " | "
+       << gt_cell(v["floor_rmse_mm"], 2, no_truth) << " | " << gt_cell(gap, 2, no_truth) << " | "
+       << counts << " |\n";
     csv << posture << "," << c.variant << "," << c.backend << ",\"" << c.label << "\"";
     for (std::size_t k = 0; k < kOldKeys; ++k) {
       csv << "," << csv_number(v[keys[k]]);
@@ -358,7 +377,10 @@ Table rmse_table(const json& results) {
         if (std::isfinite(v[key])) rows[c.variant][key].push_back(v[key]);
       }
       const int ok = count_ok(it->second), n = static_cast<int>(it->second.size());
-      emit(posture, c, v, std::to_string(ok) + " / " + std::to_string(n), ok, n, c.baseline);
+      const bool no_truth = none_has_truth(it->second);
+      truth_seen[c.variant] = truth_seen[c.variant] || !no_truth;
+      emit(posture, c, v, std::to_string(ok) + " / " + std::to_string(n), ok, n, c.baseline,
+           no_truth);
     }
   }
   for (const auto& c : view.columns) {
@@ -367,7 +389,7 @@ Table rmse_table(const json& results) {
       const Values& per_posture = rows[c.variant][key];
       v[key] = per_posture.empty() ? NAN : mean(per_posture);
     }
-    emit("average", c, v, "", -1, -1, c.baseline);
+    emit("average", c, v, "", -1, -1, c.baseline, !truth_seen[c.variant]);
   }
   md << "\nThe average rows are the means of the posture rows, as in the paper. The paper's "
         "conclusion quotes other per-axis means (2.64 / 2.61 / 5.17 mm) than its Table 2; the "
@@ -385,12 +407,15 @@ Table track_table(const json& results) {
      << "Frame k−1 registered onto frame k, warm-started from the previous increment, chained "
         "to frame 0. Latency per registration in s (median and 95th percentile over frames, "
         "then the median over repeats and the mean over subjects); the error of the chained "
-        "transform at the last frame in mm.\n\n"
+        "transform at the last frame in mm: against ground truth (RMSE, rigid floor) and, "
+        "measurable without it, the nearest-neighbour RMSE of frame 0's points moved by it onto "
+        "the last frame's (final NN RMSE).\n\n"
      << meta_line(results) << "\n\n"
      << "| posture | backend | frames | latency median (s) | latency p95 (s) | final RMSE (mm) | "
-        "rigid floor (mm) | ok / runs |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
+        "rigid floor (mm) | ok / runs | final NN RMSE (mm) |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   csv << "posture,variant,backend,label,frames,latency_median_s,latency_p95_s,rmse_mm,"
-         "floor_rmse_mm,ok,runs\n";
+         "floor_rmse_mm,ok,runs,nn_rmse_mm\n";
   for (const auto& posture : view.postures) {
     for (const auto& c : view.columns) {
       const auto it = view.cells.find({posture, c.variant});
@@ -402,14 +427,17 @@ Table track_table(const json& results) {
       const double p95 = per_sequence_mean(runs, "latency_p95_s");
       const double rmse = per_sequence_mean(runs, "rmse_mm");
       const double floor_mm = per_sequence_mean(runs, "floor_rmse_mm");
+      const double nn = per_sequence_mean(runs, "nn_rmse_mm");
       const int ok = count_ok(runs);
+      const bool no_truth = none_has_truth(runs);
       md << "| " << posture_title(posture) << " | " << column_title(c) << " | " << fixed(frames, 0)
-         << " | " << fixed(lat, 4) << " | " << fixed(p95, 4) << " | " << fixed(rmse, 2) << " | "
-         << fixed(floor_mm, 2) << " | " << ok << " / " << runs.size() << " |\n";
+         << " | " << fixed(lat, 4) << " | " << fixed(p95, 4) << " | " << gt_cell(rmse, 2, no_truth)
+         << " | " << gt_cell(floor_mm, 2, no_truth) << " | " << ok << " / " << runs.size() << " | "
+         << fixed(nn, 2) << " |\n";
       csv << posture << "," << c.variant << "," << c.backend << ",\"" << c.label << "\","
           << csv_number(frames) << "," << csv_number(lat) << "," << csv_number(p95) << ","
           << csv_number(rmse) << "," << csv_number(floor_mm) << "," << ok << "," << runs.size()
-          << "\n";
+          << "," << csv_number(nn) << "\n";
     }
   }
   return {md.str(), csv.str()};
@@ -428,18 +456,21 @@ Table path_table(const json& results) {
         "normal and 37.5 mm across it), and the distribution of the per-frame path RMSE over "
         "the frames (median, 95th percentile, max; the worst frame per subject). Baselines: "
         "`identity` (the path never moves) and `rigid_oracle` (the path moved by the best rigid "
-        "transform of the skin each frame). Each value: the mean over subjects.\n\n"
+        "transform of the skin each frame). Each value: the mean over subjects. Measurable "
+        "without ground truth (recorded data): the surface fit, the nearest-neighbour RMSE from "
+        "the moved path's points to the measured points of the frame it was moved onto, pooled "
+        "over the frames after frame 0 (its floor is about half the point spacing).\n\n"
      << meta_line(results) << "\n\n"
      << "| posture | backend | scored frames | seg. IoU | path RMSE (mm) | frame RMSE median "
         "(mm) | p95 (mm) | max (mm) | worst frame | normal RMSE (mm) | tangential RMSE (mm) | "
-        "point max (mm) | within tolerance (%) | flagged frames | ok / runs |\n"
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "point max (mm) | within tolerance (%) | flagged frames | ok / runs | surface fit (mm) "
+        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   csv << "posture,variant,backend,label,frames,seg_iou,path_rmse_mm,path_max_mm,"
          "path_normal_max_mm,path_tangential_max_mm,path_within_tolerance,frames_flagged,ok,"
          "runs,baseline,scored_frames,scored_path_rmse_mm,scored_frame_rmse_median_mm,"
          "scored_frame_rmse_p95_mm,scored_frame_rmse_max_mm,scored_path_normal_rmse_mm,"
          "scored_path_tangential_rmse_mm,scored_path_max_mm,scored_path_within_tolerance,"
-         "worst_frames\n";
+         "worst_frames,path_surface_rmse_mm\n";
   const char* keys[] = {"seg_iou",
                         "path_rmse_mm",
                         "path_max_mm",
@@ -473,18 +504,21 @@ Table path_table(const json& results) {
                  (r->value("subject", std::string()).empty() ? "" : ": ") + f.dump();
       }
       const int ok = count_ok(runs);
+      const bool no = none_has_truth(runs);
+      const double fit = per_sequence_mean(runs, "path_surface_rmse_mm");
       md << "| " << posture_title(posture) << " | " << column_title(c) << " | " << fixed(w[0], 0)
-         << " | " << fixed(v[0], 3) << " | " << fixed(w[1], 2) << " | " << fixed(w[2], 2) << " | "
-         << fixed(w[3], 2) << " | " << fixed(w[4], 2) << " | " << (worst.empty() ? "–" : worst)
-         << " | " << fixed(w[5], 2) << " | " << fixed(w[6], 2) << " | " << fixed(w[7], 2) << " | "
-         << fixed(100.0 * w[8], 1) << " | " << fixed(v[6], 1) << " | " << ok << " / " << runs.size()
-         << " |\n";
+         << " | " << gt_cell(v[0], 3, no) << " | " << gt_cell(w[1], 2, no) << " | "
+         << gt_cell(w[2], 2, no) << " | " << gt_cell(w[3], 2, no) << " | " << gt_cell(w[4], 2, no)
+         << " | " << (worst.empty() ? (no ? "n/a (no ground truth)" : "–") : worst) << " | "
+         << gt_cell(w[5], 2, no) << " | " << gt_cell(w[6], 2, no) << " | " << gt_cell(w[7], 2, no)
+         << " | " << gt_cell(100.0 * w[8], 1, no) << " | " << fixed(v[6], 1) << " | " << ok << " / "
+         << runs.size() << " | " << fixed(fit, 2) << " |\n";
       csv << posture << "," << c.variant << "," << c.backend << ",\"" << c.label << "\","
           << csv_number(frames);
       for (double x : v) csv << "," << csv_number(x);
       csv << "," << ok << "," << runs.size() << "," << (c.baseline ? "true" : "false");
       for (double x : w) csv << "," << csv_number(x);
-      csv << ",\"" << worst << "\"\n";
+      csv << ",\"" << worst << "\"," << csv_number(fit) << "\n";
     }
   }
   md << "\nThe CSV also has the pooled figures over every visited frame, frame 0 included "

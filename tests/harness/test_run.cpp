@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <set>
+#include <stdexcept>
 
 #include "bench/harness/merge.hpp"
 #include "bench/harness/meta.hpp"
 #include "bench/harness/outputs.hpp"
 #include "bench/harness/runner.hpp"
+#include "bench/harness/tables.hpp"
 #include "datasets/io/atomic_file.hpp"
 #include "fake_sequence.hpp"
 
@@ -18,7 +21,33 @@ namespace {
 
 using nlohmann::json;
 
-// "scenario": "fake" with set keys frames, bend_mm, samples (per triangle).
+// A sequence as recorded data is (issue 18): the frames' points only, no labels, no meshes.
+class WithoutTruth final : public SequenceSource {
+ public:
+  explicit WithoutTruth(std::unique_ptr<SequenceSource> inner) : inner_(std::move(inner)) {
+    info_ = inner_->info();
+    info_.has_meshes = false;
+    info_.generator.clear();
+  }
+  const SequenceInfo& info() const override { return info_; }
+  PointTable frame(int index) const override {
+    PointTable t = inner_->frame(index);
+    t.label.clear();
+    t.face.clear();
+    t.u.clear();
+    t.v.clear();
+    return t;
+  }
+  Mesh mesh(int) const override { throw std::runtime_error("no meshes"); }
+  std::optional<PointTable> background() const override { return std::nullopt; }
+
+ private:
+  std::unique_ptr<SequenceSource> inner_;
+  SequenceInfo info_;
+};
+
+// "scenario": "fake" with set keys frames, bend_mm, samples (per triangle), no_truth (any value:
+// the sequence as recorded data, WithoutTruth).
 std::unique_ptr<SequenceSource> open_fake(const SequenceSpec& spec) {
   test::FakeMotion motion;
   motion.total_angle_deg = 3.0;
@@ -26,7 +55,9 @@ std::unique_ptr<SequenceSource> open_fake(const SequenceSpec& spec) {
   if (spec.set.count("frames")) motion.frames = std::stoi(spec.set.at("frames"));
   if (spec.set.count("bend_mm")) motion.bend_m = std::stod(spec.set.at("bend_mm")) / 1000.0;
   if (spec.set.count("samples")) motion.samples_per_triangle = std::stoi(spec.set.at("samples"));
-  return std::make_unique<test::FakeSequence>(motion);
+  auto fake = std::make_unique<test::FakeSequence>(motion);
+  if (spec.set.count("no_truth")) return std::make_unique<WithoutTruth>(std::move(fake));
+  return fake;
 }
 
 // Without the baselines unless asked for (`baselines`: a JSON array).
@@ -180,6 +211,65 @@ TEST(Run, BaselinesRunInEveryProtocolAndLandOnTheirDefinitions) {
   }
   EXPECT_EQ(identities, 4);
   EXPECT_EQ(oracles, 4);
+}
+
+// Issue 18: a sequence without ground truth runs in pair, track and session; the surface
+// metrics, fitness and timing are there, the ground-truth fields null, the tables say "n/a (no
+// ground truth)", and the session protocol says it needs ground truth.
+TEST(Run, WithoutGroundTruthTheSurfaceMetricsRemain) {
+  const std::string sequences = R"([{"scenario": "fake", "set": {"frames": 4, "no_truth": 1}}])";
+  const Suite suite = fake_suite(sequences, R"(["pair", "track", "session"])", 0,
+                                 R"(["identity", "rigid_oracle"])");
+  const json results = run_suite(suite, quiet(), open_fake).results;
+  std::map<std::string, double> nn;  // protocol/variant -> nn_rmse_mm (last repeat)
+  int sessions = 0;
+  for (const json& r : results.at("runs")) {
+    const std::string protocol = r.at("protocol"), variant = r.at("variant");
+    if (protocol == "session") {
+      ++sessions;
+      EXPECT_EQ(r.at("status").get<std::string>().rfind("session protocol: needs ground truth", 0),
+                0u)
+          << r.at("status");
+      continue;
+    }
+    EXPECT_EQ(r.at("n_points"), 0) << r.dump();
+    for (const char* key : {"rmse_mm", "floor_rmse_mm", "rmse_normal_mm", "rot_err_deg"}) {
+      EXPECT_TRUE(r.at(key).is_null()) << key;
+    }
+    if (variant == "rigid_oracle") {
+      EXPECT_NE(r.at("status").get<std::string>().find("no ground truth"), std::string::npos);
+      continue;
+    }
+    EXPECT_EQ(r.at("status"), "ok") << r.dump();
+    EXPECT_EQ(r.at("inputs"), "all_points");
+    for (const char* key : {"nn_rmse_mm", "nn_rmse_x_mm", "nn_rmse_y_mm", "nn_rmse_z_mm",
+                            "nn_voxel_rmse_mm", "nn_voxel_rmse_z_mm", "runtime_s"}) {
+      EXPECT_TRUE(r.at(key).is_number()) << key << " " << r.dump();
+    }
+    nn[protocol + "/" + variant] = r.at("nn_rmse_mm").get<double>();
+    if (protocol == "pair" && variant == "icp") {
+      EXPECT_GT(r.at("fitness_mm").get<double>(), 0.0);
+    }
+    if (protocol == "track") {
+      ASSERT_EQ(r.at("frame_nn_rmse_mm").size(), 3u);
+      for (const json& e : r.at("frame_nn_rmse_mm")) EXPECT_TRUE(e.is_number());
+      for (const json& e : r.at("frame_rmse_mm")) EXPECT_TRUE(e.is_null());
+    }
+  }
+  EXPECT_EQ(sessions, 3);  // icp, identity, rigid_oracle
+  // Registration pulls the sheet's surfaces together, measured without ground truth.
+  EXPECT_LT(nn.at("pair/icp"), 0.5 * nn.at("pair/identity"));
+  EXPECT_LT(nn.at("track/icp"), 0.5 * nn.at("track/identity"));
+
+  const std::string table2 = rmse_table(results).markdown, track = track_table(results).markdown;
+  EXPECT_NE(table2.find("| n/a (no ground truth) | n/a (no ground truth) |"), std::string::npos)
+      << table2;
+  EXPECT_NE(track.find("n/a (no ground truth)"), std::string::npos) << track;
+  // The synthetic run keeps its numbers where the columns had them.
+  const json synthetic =
+      run_suite(fake_suite(R"([{"scenario": "fake", "set": {"frames": 4}}])"), quiet(), open_fake)
+          .results;
+  EXPECT_EQ(rmse_table(synthetic).markdown.find("n/a"), std::string::npos);
 }
 
 TEST(Run, SameInputsGiveTheSameBytesApartFromTimes) {

@@ -354,7 +354,7 @@ TEST(RealsenseImport, ImportsAndRunsThroughRun) {
                           {"name", "imported"},
                           {"repeats", 1},
                           {"warmup", 0},
-                          {"protocols", {"pair", "track", "scene"}},
+                          {"protocols", {"pair", "track", "scene", "session"}},
                           {"sequences", {{{"folder", out.string()}}}},
                           {"variants", {"icp"}}};
   std::ofstream(dir / "suite.json") << suite.dump(2);
@@ -368,10 +368,35 @@ TEST(RealsenseImport, ImportsAndRunsThroughRun) {
   std::set<std::string> protocols;
   for (const auto& r : results.at("runs")) {
     if (r.value("baseline", false)) continue;
-    protocols.insert(r.at("protocol").get<std::string>());
+    const std::string protocol = r.at("protocol");
+    protocols.insert(protocol);
+    if (protocol == "session") {  // scored against true meshes only: says so
+      EXPECT_NE(r.at("status").get<std::string>().find("needs ground truth"), std::string::npos);
+      continue;
+    }
     EXPECT_EQ(r.at("status"), "ok") << r.dump();
+    if (protocol != "scene") {
+      EXPECT_TRUE(r.at("nn_rmse_mm").is_number());
+      EXPECT_TRUE(r.at("rmse_mm").is_null());
+      continue;
+    }
+    // The path's fit to the measured surface of the frame it was moved onto: the path lies on
+    // the back, so its points are within a few mm of measured ones (a path in the wrong frame
+    // or place would be decimetres off); its ground-truth error is null, not 0.
+    EXPECT_EQ(r.at("ground_truth"), false);
+    EXPECT_TRUE(r.at("path_rmse_mm").is_null());
+    EXPECT_TRUE(r.at("seg_iou").is_null());
+    ASSERT_EQ(r.at("frame_path_surface_rmse_mm").size(), r.at("frames").get<std::size_t>());
+    const double fit = r.at("path_surface_rmse_mm").get<double>();
+    EXPECT_GT(fit, 0.0);
+    EXPECT_LT(fit, 10.0);
   }
-  EXPECT_EQ(protocols, (std::set<std::string>{"pair", "track", "scene"}));
+  EXPECT_EQ(protocols, (std::set<std::string>{"pair", "track", "scene", "session"}));
+  for (const char* table : {"table2_rmse.md", "table_track.md", "table3_path.md"}) {
+    EXPECT_NE(read_file((run_out / table).string()).find("n/a (no ground truth)"),
+              std::string::npos)
+        << table;
+  }
 }
 
 TEST(RealsenseImport, BadBagExitsTwoAndWritesNothing) {
