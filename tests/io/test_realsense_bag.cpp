@@ -49,6 +49,7 @@ struct BagSpec {
   bool write_units = true;
   bool write_depth = true;
   std::string encoding = "mono16";
+  int bad_frame = -1;        // this frame's encoding is bgr8 (found only when it is read)
   uint32_t image_width = 0;  // 0: the camera's
   int color_frames = 0;
   std::vector<std::vector<uint16_t>> raw;
@@ -60,7 +61,7 @@ sensor_msgs::Image depth_image(const BagSpec& s, std::size_t i) {
   sensor_msgs::Image im;
   im.width = s.image_width ? s.image_width : s.cam.width;
   im.height = s.cam.height;
-  im.encoding = s.encoding;
+  im.encoding = static_cast<int>(i) == s.bad_frame ? "bgr8" : s.encoding;
   im.step = 2 * im.width;
   const bool big = i < s.big_endian.size() && s.big_endian[i];
   im.is_bigendian = big;
@@ -415,6 +416,35 @@ TEST(RealsenseImport, BadBagExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
   for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().find("seq.tmp"), std::string::npos) << e.path();
+  }
+}
+
+// A frame found bad only while writing (frame 2 of 3): exit 2 naming it, and the folder that
+// --out held before is kept as it was, with no temporary beside it.
+TEST(RealsenseImport, ABadLaterFrameKeepsTheEarlierFolder) {
+  const fs::path dir = scratch_dir();
+  const fs::path out = dir / "seq";
+  write_bag(dir / "good.bag", plane_bag(2));
+  ASSERT_EQ(run_binary("import --realsense '" + (dir / "good.bag").string() + "' --out '" +
+                           out.string() + "'",
+                       dir / "good.log"),
+            0);
+  const std::string before = read_file((out / "sequence.json").string());
+  BagSpec s = plane_bag(3);
+  s.bad_frame = 2;
+  write_bag(dir / "late.bag", s);
+  EXPECT_EQ(run_binary("import --realsense '" + (dir / "late.bag").string() + "' --out '" +
+                           out.string() + "'",
+                       dir / "late.log"),
+            2);
+  const std::string log = read_file((dir / "late.log").string());
+  EXPECT_NE(log.find((dir / "late.bag").string() + ": depth frame 2: encoding 'bgr8'"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(read_file((out / "sequence.json").string()), before);
+  EXPECT_EQ(open_sequence_folder(out.string())->info().frame_count, 2);
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find("seq."), std::string::npos) << e.path();
   }
 }
 
