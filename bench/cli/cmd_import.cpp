@@ -16,6 +16,7 @@
 #endif
 
 namespace bathbench::cli {
+#ifdef BATHBENCH_HAVE_ROSBAG
 namespace {
 
 // "r00 r01 ... r33" (commas or spaces) as a rigid transform, else std::invalid_argument.
@@ -57,6 +58,7 @@ Eigen::Isometry3d rigid_transform(std::string text) {
 }
 
 }  // namespace
+#endif
 
 int cmd_import(const Args& args) {
   ArgParser parser(
