@@ -63,14 +63,14 @@ Eigen::Isometry3d rigid_transform(std::string text) {
 int cmd_import(const Args& args) {
   ArgParser parser(
       "import",
-      "--realsense FILE.bag --out DIR\n\n"
+      "--realsense FILE.bag --out DIR [--T-chair-camera 'r00 r01 ... r33']\n\n"
       "  Reads the depth stream of a RealSense Viewer / rs-record bag (ROS 1 bag v2.0), its\n"
       "  intrinsics and depth units, deprojects every frame to the camera frame and writes\n"
       "  DIR/sequence.json and DIR/frames/NNNNNN.pcd (datasets/FORMAT.md), no ground truth.\n"
       "  A colour stream is reported, not stored. The folder is built beside DIR and renamed\n"
       "  at the end. --T-chair-camera: the camera's pose in the chair frame (16 numbers,\n"
-      "  row-major, as sequence.json's T_chair_camera); the scene and session protocols\n"
-      "  need it to find the person. Default: the identity.");
+      "  row-major, as sequence.json's T_chair_camera); the scene protocol needs it to\n"
+      "  find the person. Default: the identity.");
   parser.option("realsense", "the .bag file", true);
   parser.option("out", "output folder (replaced if it already holds a sequence)", true);
   parser.option("T-chair-camera", "16 numbers, row-major, separated by commas or spaces");
