@@ -30,7 +30,7 @@ struct RealsenseBagSummary {
 /// strictly increasing record times. Frames are read when asked for; a frame of another size,
 /// encoding or byte count than the stream's throws then. Every error is a std::runtime_error
 /// starting with `path`. `T_chair_camera` is the camera's pose in the chair frame (FORMAT.md),
-/// which a bag does not hold; the scene and session protocols need it to find the person.
+/// which a bag does not hold; the scene protocol needs it to find the person.
 std::unique_ptr<SequenceSource> open_realsense_bag(
     const std::string& path, RealsenseBagSummary* summary = nullptr,
     const Eigen::Isometry3d& T_chair_camera = Eigen::Isometry3d::Identity());
