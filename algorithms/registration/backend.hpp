@@ -18,6 +18,9 @@ struct StageTimes {
   double features_s = 0.0;
   double coarse_s = 0.0;
   double fine_s = 0.0;
+  /// An external command's file exchange (the exec backend writing the clouds and the guess,
+  /// reading the answer): bathbench's overhead, outside the command's own time.
+  double exchange_s = 0.0;
   double total_s = 0.0;
 };
 
@@ -32,6 +35,9 @@ struct RegistrationResult {
   int n_keypoints_source = 0;  ///< 0 when the backend has no keypoint stage
   int n_keypoints_target = 0;
   StageTimes stages;
+  /// [s] CPU time of child processes (the exec backend's command, from wait4), which the
+  /// process's own CPU clock does not count; 0 for backends that run in-process.
+  double child_cpu_s = 0.0;
 };
 
 class Backend {

@@ -119,6 +119,20 @@ void SettingsTable::add(const std::string& name, std::string* field,
                        }});
 }
 
+void SettingsTable::add_text(const std::string& name, std::string* field,
+                             std::function<void(const std::string&)> check,
+                             const std::string& doc) {
+  settings_.push_back({name, "text", "", doc, *field, "any text", [field] { return *field; },
+                       [name, field, check](const std::string& value) {
+                         try {
+                           check(value);
+                         } catch (const std::invalid_argument& e) {
+                           throw std::invalid_argument("setting '" + name + "': " + e.what());
+                         }
+                         *field = value;
+                       }});
+}
+
 const Setting& SettingsTable::find(const std::string& name) const {
   for (const auto& setting : settings_) {
     if (setting.name == name) return setting;

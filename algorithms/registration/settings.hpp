@@ -18,7 +18,7 @@ struct Range {
 
 struct Setting {
   std::string name;
-  std::string type;  ///< "double", "int", "bool" or "string"
+  std::string type;  ///< "double", "int", "bool", "string" (one of a list) or "text"
   std::string unit;  ///< "m", "s", "deg", "" for counts and flags
   std::string doc;
   std::string default_value;
@@ -38,6 +38,11 @@ class SettingsTable {
   void add(const std::string& name, bool* field, const std::string& doc);
   void add(const std::string& name, std::string* field, std::vector<std::string> allowed,
            const std::string& doc);
+
+  /// Free text (e.g. a command line): `check` throws std::invalid_argument for a value it
+  /// refuses; the message is prefixed with the setting's name.
+  void add_text(const std::string& name, std::string* field,
+                std::function<void(const std::string&)> check, const std::string& doc);
 
   const std::vector<Setting>& all() const { return settings_; }
   const Setting& find(const std::string& name) const;  ///< throws on an unknown name

@@ -154,7 +154,7 @@ TimedAlign timed_align(Backend& backend, const Cloud& source, const Cloud& targe
     out.error = e.what();
   }
   out.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.cpu_s = process_cpu_s() - cpu_start;
+  out.cpu_s = process_cpu_s() - cpu_start + out.result.child_cpu_s;  // exec: the command's
   return out;
 }
 
@@ -167,12 +167,14 @@ json transform_json(const Eigen::Isometry3d& T) {
 }
 
 json stages_json(const StageTimes& s, double runtime_s) {
-  const double named =
-      s.downsample_s + s.normals_s + s.keypoints_s + s.features_s + s.coarse_s + s.fine_s;
-  return json{{"downsample_s", s.downsample_s}, {"normals_s", s.normals_s},
-              {"keypoints_s", s.keypoints_s},   {"features_s", s.features_s},
-              {"coarse_s", s.coarse_s},         {"fine_s", s.fine_s},
-              {"other_s", runtime_s - named}};
+  const double named = s.downsample_s + s.normals_s + s.keypoints_s + s.features_s + s.coarse_s +
+                       s.fine_s + s.exchange_s;
+  json out{{"downsample_s", s.downsample_s}, {"normals_s", s.normals_s},
+           {"keypoints_s", s.keypoints_s},   {"features_s", s.features_s},
+           {"coarse_s", s.coarse_s},         {"fine_s", s.fine_s},
+           {"other_s", runtime_s - named}};
+  if (s.exchange_s > 0) out["exchange_s"] = s.exchange_s;  // exec only: its file exchange
+  return out;
 }
 
 void put_metrics(json& record, const PairMetrics& m) {
@@ -283,6 +285,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
         stage_sum.features_s += s.features_s;
         stage_sum.coarse_s += s.coarse_s;
         stage_sum.fine_s += s.fine_s;
+        stage_sum.exchange_s += s.exchange_s;
       } else {
         ++failed;
         converged = false;

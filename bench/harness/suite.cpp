@@ -319,7 +319,10 @@ Suite load_suite(const std::string& path, const std::string& out_dir) {
 void expand_all_variants(Suite& suite, const std::vector<std::string>& backend_names) {
   if (!suite.all_variants) return;
   suite.variants.clear();
-  for (const auto& name : backend_names) suite.variants.push_back({name, name, {}});
+  // `exec` runs nothing without its command (issue 18): a suite names it with one.
+  for (const auto& name : backend_names) {
+    if (name != "exec") suite.variants.push_back({name, name, {}});
+  }
   suite.all_variants = false;
 }
 

@@ -229,7 +229,8 @@ TEST(Suite, ShippedSuitesParseAndNameExistingFilesAndBackends) {
   EXPECT_EQ(build_matrix(paper).size(), 64u);
   Suite all = load_suite(kSuites + "variants.json", "out");
   expand_all_variants(all, backend_names());
-  EXPECT_EQ(all.variants.size(), backend_names().size());
+  EXPECT_EQ(all.variants.size(), backend_names().size() - 1);  // all but exec (no command)
+  for (const auto& v : all.variants) EXPECT_NE(v.backend, "exec");
   const Suite smoke = load_suite(kSuites + "smoke.json", "out/smoke");
   bool has_folder = false;
   for (const auto& sequence : smoke.sequences) has_folder = has_folder || !sequence.folder.empty();

@@ -14,3 +14,18 @@ if(TARGET bathbench_plain_recipes)
                       OpenMP::OpenMP_CXX)
   set_source_files_properties(test_wrapper_cost.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 endif()
+# Issue 18 item 3: the exec backend, with examples/python_open3d as the worked method. Debian's
+# python3-open3d installs into /usr/bin/python3's path, which may not be the first python3 in PATH.
+set(BATHBENCH_PYTHON_OPEN3D "")
+foreach(python /usr/bin/python3 python3)
+  if(NOT BATHBENCH_PYTHON_OPEN3D)
+    execute_process(COMMAND ${python} -c "import open3d" RESULT_VARIABLE python_rc
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(python_rc EQUAL 0)
+      set(BATHBENCH_PYTHON_OPEN3D ${python})
+    endif()
+  endif()
+endforeach()
+bathbench_test(test_registration_exec SOURCES test_exec.cpp LIBS bathbench_registration bathbench_patch)
+target_compile_definitions(test_registration_exec PRIVATE
+                           BATHBENCH_PYTHON_OPEN3D="${BATHBENCH_PYTHON_OPEN3D}")

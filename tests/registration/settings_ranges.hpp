@@ -20,6 +20,7 @@ inline void expect_every_range_enforced(SettingsTable& table) {
       EXPECT_THROW(table.set(setting.name, "2"), std::invalid_argument);
       continue;
     }
+    if (setting.type == "text") continue;  // free text has no range; its check is its backend's
     ASSERT_TRUE(setting.type == "int" || setting.type == "double") << setting.type;
     const auto dots = setting.range.find("..");
     ASSERT_NE(dots, std::string::npos) << "no declared range";

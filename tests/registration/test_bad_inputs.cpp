@@ -116,6 +116,19 @@ Cloud patch(std::uint64_t seed, double scale = 1.0, const Eigen::Vector3f& offse
   return cloud;
 }
 
+// A fresh backend; `exec` runs nothing without a command, so it gets one that answers with the
+// guess (any Python 3: the exchange and the guards are under test here, not a method).
+std::unique_ptr<Backend> configured_backend(const std::string& name) {
+  auto backend = make_backend(name);
+  if (name == "exec") {
+    backend->settings().set(
+        "command",
+        "python3 -c \"import json, sys; a = sys.argv; json.dump({'status': 'ok', "
+        "'T_target_source': [float(x) for x in open(a[3]).read().split()]}, open(a[4], 'w'))\"");
+  }
+  return backend;
+}
+
 // A near guess of the kind the track protocol gives: a small turn and shift.
 Eigen::Isometry3d near_motion() {
   return Eigen::Translation3d(0.004, -0.002, 0.003) *
@@ -198,7 +211,7 @@ TEST_P(BadInputs, DegenerateOrMisscaledCloudsThrowNamingTheCloud) {
       const std::string role = as_source ? "source" : "target";
       const Report r = run_isolated([&] {
         const Cloud cloud = bad.make();
-        return make_backend(GetParam())
+        return configured_backend(GetParam())
             ->align(as_source ? cloud : good, as_source ? good : cloud,
                     Eigen::Isometry3d::Identity());
       });
@@ -216,7 +229,7 @@ TEST_P(BadInputs, ANonRigidGuessThrows) {
   const Report r = run_isolated([&] {
     Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
     guess.linear() *= 1.5;
-    return make_backend(GetParam())->align(patch(1), patch(2), guess);
+    return configured_backend(GetParam())->align(patch(1), patch(2), guess);
   });
   ASSERT_TRUE(r.finished) << r.how;
   EXPECT_EQ(r.outcome, Outcome::kThrewInvalidArgument) << r.detail;
@@ -236,11 +249,12 @@ TEST_P(BadInputs, NonFinitePointsAreDroppedNotUsed) {
     }
     return out;
   };
-  const Report a = run_isolated(
-      [&] { return with_bits(make_backend(GetParam())->align(source, target, near_motion())); });
+  const Report a = run_isolated([&] {
+    return with_bits(configured_backend(GetParam())->align(source, target, near_motion()));
+  });
   const Report b = run_isolated([&] {
     return with_bits(
-        make_backend(GetParam())->align(with_nans(source), with_nans(target), near_motion()));
+        configured_backend(GetParam())->align(with_nans(source), with_nans(target), near_motion()));
   });
   ASSERT_TRUE(a.finished && b.finished) << a.how << " / " << b.how;
   ASSERT_EQ(a.outcome, Outcome::kFiniteRigidResult) << a.detail;
@@ -255,7 +269,7 @@ TEST_P(BadInputs, NonFinitePointsAreDroppedNotUsed) {
 TEST_P(BadInputs, SparseCloudsReturnAFiniteRigidResult) {
   for (const std::size_t k : {8u, 40u}) {
     const Report r = run_isolated([&] {
-      return make_backend(GetParam())
+      return configured_backend(GetParam())
           ->align(thinned(patch(1), k), thinned(moved(patch(2), near_motion()), k), near_motion());
     });
     SCOPED_TRACE("every " + std::to_string(k) + "th point");
@@ -268,7 +282,7 @@ TEST_P(BadInputs, SparseCloudsReturnAFiniteRigidResult) {
 // Every numeric setting rejects a value just outside its declared range, naming the key, the
 // value and the range, and accepts both ends. `threads` of a backend cannot be 0 or -2.
 TEST_P(BadInputs, SettingsOutsideTheirRangeThrowNamingTheKey) {
-  auto backend = make_backend(GetParam());
+  auto backend = configured_backend(GetParam());
   test::expect_every_range_enforced(backend->settings());
   for (const char* threads : {"0", "-2", "100000"}) {
     if (std::any_of(backend->settings().all().begin(), backend->settings().all().end(),
