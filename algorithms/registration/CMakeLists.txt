@@ -18,7 +18,7 @@ target_sources(bathbench_registration PRIVATE
   pcl_p2plane.cpp pcl_gicp.cpp pcl_ndt.cpp
   o3d_common.cpp o3d_ransac_icp.cpp o3d_fgr_icp.cpp o3d_p2plane.cpp)
 # exec (issue 18 item 3): a user's command per registration, the clouds exchanged as PCD files.
-target_sources(bathbench_registration PRIVATE exec_process.cpp exec.cpp)
+target_sources(bathbench_registration PRIVATE exec_process.cpp exec_answer.cpp exec.cpp)
 target_link_libraries(bathbench_registration PRIVATE bathbench_io nlohmann_json::nlohmann_json)
 target_link_libraries(bathbench_registration PRIVATE Open3D::Open3D OpenMP::OpenMP_CXX)
 set_source_files_properties(pcl_p2plane.cpp pcl_gicp.cpp pcl_ndt.cpp

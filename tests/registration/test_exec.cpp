@@ -191,10 +191,17 @@ TEST_F(Exec, ATimeoutKillsTheWholeProcessGroup) {
   pid_t grandchild = 0;
   std::ifstream(pid_file) >> grandchild;
   ASSERT_GT(grandchild, 0);
-  // Gone, or a zombie waiting for init: killed either way.
-  std::ifstream stat("/proc/" + std::to_string(grandchild) + "/stat");
-  std::string pid, comm, state;
-  if (stat >> pid >> comm >> state) EXPECT_EQ(state, "Z") << "the grandchild still runs";
+  // Gone, or a zombie waiting for init: killed either way. SIGKILL reaches another process
+  // asynchronously, so it may take a moment to die; 10 s of "R" or "S" is a survivor.
+  std::string state;
+  for (int k = 0; k < 1000; ++k) {
+    state.clear();
+    std::ifstream stat("/proc/" + std::to_string(grandchild) + "/stat");
+    std::string pid, comm;
+    if (!(stat >> pid >> comm >> state) || state == "Z") break;
+    ::usleep(10000);
+  }
+  EXPECT_TRUE(state.empty() || state == "Z") << "the grandchild still runs (" << state << ")";
 }
 
 TEST_F(Exec, AMissingEmptyOrGarbledAnswerIsAnError) {
