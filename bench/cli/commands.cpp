@@ -12,6 +12,8 @@ int cmd_inspect(const Args& args);
 int cmd_plan(const Args& args);
 int cmd_compare(const Args& args);
 int cmd_population(const Args& args);
+int cmd_export(const Args& args);
+int cmd_score(const Args& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -28,6 +30,9 @@ const std::vector<Command>& commands() {
       {"population",
        "write a suite of N seeded subjects (sex, age, stature, mass) over the postures",
        cmd_population},
+      {"export", "write a suite's registration problems as files (ground truth apart)", cmd_export},
+      {"score", "score a folder of answers to exported problems (pair protocol metrics)",
+       cmd_score},
   };
   return table;
 }
