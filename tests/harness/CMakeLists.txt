@@ -9,6 +9,7 @@ if(TARGET bathbench_harness)
     bathbench_test(test_harness_recompute SOURCES test_recompute.cpp LIBS bathbench_harness)
     bathbench_test(test_harness_scene SOURCES test_scene_protocol.cpp LIBS bathbench_harness)
     bathbench_test(test_harness_session SOURCES test_session_protocol.cpp LIBS bathbench_harness)
+    bathbench_test(test_harness_problems SOURCES test_problems.cpp LIBS bathbench_harness)
     if(TARGET bathbench)
       bathbench_test(test_harness_subject_suites SOURCES test_subject_suites.cpp
                      LIBS bathbench_harness bathbench_sequence bathbench_body)
