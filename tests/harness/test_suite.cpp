@@ -211,7 +211,7 @@ TEST(Suite, BackendsFilterKeepsVariantsByVariantOrBackendName) {
 
 TEST(Suite, ShippedSuitesParseAndNameExistingFilesAndBackends) {
   for (const char* name : {"paper_tables.json", "smoke.json", "variants.json", "noise_ideal.json",
-                           "noise_d455.json", "noise_floor.json"}) {
+                           "noise_d455.json", "noise_floor.json", "variants_exec.json"}) {
     SCOPED_TRACE(name);
     Suite s = load_suite(kSuites + name, "out");
     expand_all_variants(s, backend_names());
