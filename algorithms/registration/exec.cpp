@@ -127,8 +127,9 @@ class ExecBackend final : public Backend {
     const std::string who = "exec: '" + s_.command + "'";
     if (run.timed_out) {
       result.T_target_source = T_guess;
-      result.status = "timeout: still running after " + std::to_string(s_.timeout_s) +
-                      " s, its process group was killed";
+      std::ostringstream why;
+      why << "timeout: still running after " << s_.timeout_s << " s, its process group was killed";
+      result.status = why.str();
       result.stages.exchange_s = exchange_s;
       result.stages.total_s = total.seconds();
       return result;

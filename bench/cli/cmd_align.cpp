@@ -85,13 +85,10 @@ int cmd_align(const Args& args) {
   }
 
   const auto& st = result.stages;
-  const nlohmann::json stages = {{"downsample", st.downsample_s},
-                                 {"normals", st.normals_s},
-                                 {"keypoints", st.keypoints_s},
-                                 {"features", st.features_s},
-                                 {"coarse", st.coarse_s},
-                                 {"fine", st.fine_s},
-                                 {"total", st.total_s}};
+  const nlohmann::json stages = {{"downsample", st.downsample_s}, {"normals", st.normals_s},
+                                 {"keypoints", st.keypoints_s},   {"features", st.features_s},
+                                 {"coarse", st.coarse_s},         {"fine", st.fine_s},
+                                 {"exchange", st.exchange_s},     {"total", st.total_s}};
   if (parser.has("json")) {
     const nlohmann::json out = {{"backend", backend->name()},
                                 {"T_target_source", row_major(result.T_target_source)},
