@@ -11,7 +11,8 @@ packages=(build-essential cmake pkg-config git
           libosmesa6-dev libpng-dev libbenchmark-dev libgtest-dev
           clang-14 libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh): clang and libFuzzer
           # RealSense .bag import (issue 18): Debian's ROS 1 bag reader and message headers
-          librosbag-storage-dev libsensor-msgs-dev libstd-msgs-dev libroscpp-core-dev)
+          librosbag-storage-dev libsensor-msgs-dev libstd-msgs-dev libroscpp-core-dev
+          python3-open3d)  # examples/python_open3d, the exec backend's worked method (issue 18)
 
 missing=()
 for p in "${packages[@]}"; do

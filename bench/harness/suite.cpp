@@ -387,7 +387,9 @@ Suite load_suite(const std::string& path, const std::string& out_dir) {
 void expand_all_variants(Suite& suite, const std::vector<std::string>& backend_names) {
   if (!suite.all_variants) return;
   suite.variants.clear();
+  // `exec` runs nothing without its command (issue 18): a suite names it with one.
   for (const auto& name : backend_names) {
+    if (name == "exec") continue;
     VariantSpec v;
     v.variant = v.backend = name;
     suite.variants.push_back(v);
