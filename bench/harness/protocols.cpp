@@ -268,7 +268,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
     Eigen::Isometry3d T_k_0 = Eigen::Isometry3d::Identity();
     Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
     StageTimes stage_sum;
-    std::vector<double> latency, frame_rmse, frame_floor, frame_nn;
+    std::vector<double> latency, frame_cpu, frame_rmse, frame_floor, frame_nn;
     double cpu_s = 0.0;
     std::vector<int> frame_index;
     std::string status = "ok";
@@ -302,6 +302,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
       T_k_0 = increment * T_k_0;
       guess = increment;
       latency.push_back(run.runtime_s);
+      frame_cpu.push_back(run.cpu_s);
       cpu_s += run.cpu_s;
       frame_index.push_back(index[k]);
       const PairMetrics at_k = evaluate_pair(truth[k], T_k_0, info.T_chair_camera, {}, {});
@@ -328,6 +329,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
     record["latency_p99_s"] = percentile(latency, 0.99);
     record["frame_index"] = frame_index;
     record["frame_latency_s"] = latency;
+    record["frame_cpu_s"] = frame_cpu;  // process CPU time: what a dedicated core would take
     json rmse = json::array();
     for (double value : frame_rmse) rmse.push_back(number_or_null(value));
     record["frame_rmse_mm"] = rmse;

@@ -81,7 +81,10 @@ std::vector<FrontPoint> front_points(const json& results) {
     if (protocol == "pair") {
       const double gap = record_number(r, "rmse_mm") - record_number(r, "floor_rmse_mm");
       q.gaps.push_back(gap);
-      q.latencies.push_back(record_number(r, "runtime_s"));
+      // CPU time where recorded (one thread: what a dedicated core takes, whatever else the
+      // machine runs), else wall time.
+      const double cpu = record_number(r, "cpu_s");
+      q.latencies.push_back(std::isfinite(cpu) ? cpu : record_number(r, "runtime_s"));
       if (r.value("status", "") == "ok" && gap <= kPairSuccessMarginMm) ++q.within;
       continue;
     }
@@ -89,7 +92,9 @@ std::vector<FrontPoint> front_points(const json& results) {
     const auto floor = record_series(r, "frame_floor_rmse_mm");
     for (std::size_t k = 0; k < gt.size() && k < floor.size(); ++k)
       q.gaps.push_back(gt[k] - floor[k]);
-    for (double t : record_series(r, "frame_latency_s"))
+    // track: CPU time per frame where recorded; session: its latency is CPU time already.
+    const bool has_cpu = r.contains("frame_cpu_s");
+    for (double t : record_series(r, has_cpu ? "frame_cpu_s" : "frame_latency_s"))
       if (std::isfinite(t)) q.latencies.push_back(t);
   }
   std::vector<FrontPoint> points;

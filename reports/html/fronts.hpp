@@ -7,9 +7,12 @@
 //   track, session (per clock): accuracy = GT RMSE minus the rigid floor per tracked frame
 //     (track: the chained transform at each registered frame; session: the estimate in use at
 //     every scored frame), median and 95th percentile over the frames of every sequence;
-//     latency = per registered frame, median and 99th percentile over the same frames.
+//     latency = per registered frame, median and 99th percentile over the same frames: process
+//     CPU time (track `frame_cpu_s`; the session's latency is CPU time already), which on one
+//     thread is what a dedicated core takes whatever else the shared machine runs.
 //   pair: success = the share of registrations within the floor + 2 mm; accuracy = the median
-//     gap to the floor; latency = the registrations' runtime, median and 99th percentile.
+//     gap to the floor; latency = the registrations' CPU time (`cpu_s`), median and 99th
+//     percentile.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
