@@ -106,7 +106,8 @@ bool is_time_field(const std::string& key) {
   return key == "date" || key == "runtime_s" || key == "cpu_s" || key == "stages_s" ||
          key == "latency_median_s" || key == "latency_p95_s" || key == "frame_latency_s" ||
          key == "registration_median_s" || key == "frame_registration_s" || key == "calibration" ||
-         key == "latency_p99_s" || key == "latency_max_s" || key == "latency_wall_median_s";
+         key == "latency_p99_s" || key == "latency_max_s" || key == "latency_wall_median_s" ||
+         key == "frame_cpu_s";
 }
 
 }  // namespace bathbench::harness

@@ -6,7 +6,7 @@ sharded, merged run equals a single-process one).
 
 Left out before comparing, and why:
   time fields, anywhere (bench/harness/meta.cpp, is_time_field: date, runtime_s, cpu_s,
-    stages_s, latency_*, frame_latency_s, registration_median_s, frame_registration_s,
+    stages_s, latency_*, frame_latency_s, frame_cpu_s, registration_median_s, frame_registration_s,
     calibration): they measure the run, not its result;
   where it ran, in meta (host, cpu_model, hardware_threads): shards may run on other nodes;
   how it was split, in meta (shard, shards, parts, merged_from, missing_shards,
@@ -21,7 +21,7 @@ import sys
 
 TIME_FIELDS = {"date", "runtime_s", "cpu_s", "stages_s", "latency_median_s", "latency_p95_s",
                "latency_p99_s", "latency_max_s", "latency_wall_median_s", "frame_latency_s",
-               "registration_median_s", "frame_registration_s", "calibration"}
+               "registration_median_s", "frame_registration_s", "frame_cpu_s", "calibration"}
 HOST_FIELDS = {"host", "cpu_model", "hardware_threads"}
 SPLIT_FIELDS = {"shard", "shards", "parts", "merged_from", "missing_shards",
                 "incomplete_shards", "command_line"}
