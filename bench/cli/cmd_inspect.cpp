@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/cli/arg_parser.hpp"
+#include "datasets/sequence/occluder.hpp"
 #include "datasets/sequence/sequence_folder.hpp"
 
 namespace bathbench::cli {
@@ -23,6 +24,8 @@ const char* label_name(int label) {
       return "back";
     case kLabelBody:
       return "body";
+    case kLabelOccluder:
+      return "occluder";
     default:
       return "other";
   }

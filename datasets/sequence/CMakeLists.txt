@@ -6,6 +6,7 @@ add_library(bathbench_sequence STATIC
   camera_model.cpp
   rasterizer.cpp
   bath_scene.cpp
+  occluder.cpp
   depth_sensor.cpp
   synthetic_sequence.cpp
   sequence_folder.cpp)

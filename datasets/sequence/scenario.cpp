@@ -121,6 +121,17 @@ json defaults() {
         {"distance_to_back_mm", s.camera.distance_to_back_m * 1e3},
         {"height_above_seat_mm", s.camera.height_above_seat_m * 1e3},
         {"pitch_down_deg", s.camera.pitch_down_deg}}},
+      {"occluder",
+       {{"enabled", s.occluder.enabled},
+        {"brush_diameter_mm", s.occluder.brush_diameter_m * 1e3},
+        {"brush_thickness_mm", s.occluder.brush_thickness_m * 1e3},
+        {"gap_mm", s.occluder.gap_m * 1e3},
+        {"wrist_length_mm", s.occluder.wrist_length_m * 1e3},
+        {"arm_diameter_mm", s.occluder.arm_diameter_m * 1e3},
+        {"base_mm",
+         {s.occluder.base_m.x() * 1e3, s.occluder.base_m.y() * 1e3, s.occluder.base_m.z() * 1e3}},
+        {"period_s", s.occluder.period_s},
+        {"strokes", s.occluder.strokes}}},
   };
 }
 
@@ -493,6 +504,27 @@ Scenario to_scenario(const json& root, const std::string& origin, bool duration_
   c.distance_to_back_m = r.number("camera.distance_to_back_mm", 100.0, 10000.0) * 1e-3;
   c.height_above_seat_m = r.number("camera.height_above_seat_mm", -2000.0, 3000.0) * 1e-3;
   c.pitch_down_deg = r.number("camera.pitch_down_deg", -60.0, 60.0);
+
+  OccluderSettings& o = s.occluder;
+  o.enabled = r.at("occluder.enabled").get<bool>();
+  if (!o.enabled) {
+    json given = r.at("occluder");
+    given.erase("enabled");
+    json schema = defaults().at("occluder");
+    schema.erase("enabled");
+    if (given != schema) {
+      fail(origin, "occluder", "is set, but occluder.enabled is false (set occluder.enabled=true)");
+    }
+  }
+  o.brush_diameter_m = r.number("occluder.brush_diameter_mm", 10.0, 500.0) * 1e-3;
+  o.brush_thickness_m = r.number("occluder.brush_thickness_mm", 1.0, 500.0) * 1e-3;
+  o.gap_m = r.number("occluder.gap_mm", 0.0, 200.0) * 1e-3;
+  o.wrist_length_m = r.number("occluder.wrist_length_mm", 1.0, 1000.0) * 1e-3;
+  o.arm_diameter_m = r.number("occluder.arm_diameter_mm", 10.0, 500.0) * 1e-3;
+  o.base_m = r.vec3("occluder.base_mm", 1e-3);
+  if (o.base_m.norm() > 5.0) fail(origin, "occluder.base_mm", "must be within 5000 mm of the seat");
+  o.period_s = r.number("occluder.period_s", 0.1, 3600.0);
+  o.strokes = static_cast<int>(r.integer("occluder.strokes", 0, 100));
   return s;
 }
 

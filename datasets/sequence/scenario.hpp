@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "datasets/sequence/occluder.hpp"
 #include "datasets/sequence/session.hpp"
 #include "datasets/synthetic/body.hpp"
 
@@ -102,6 +103,7 @@ struct Scenario {
   SwaySettings sway;
   DepthNoiseSettings noise;
   CameraSettings camera;
+  OccluderSettings occluder;  ///< the robot's brush and arm in the view (off unless set)
   std::map<std::string, std::string> set;  ///< the overrides applied, key -> value text
   std::string effective_json;              ///< the whole scenario after overrides (JSON text)
 

@@ -40,6 +40,9 @@ class SequenceSource {
   virtual PointTable frame(int index) const = 0;  ///< throws std::out_of_range / runtime_error
   virtual Mesh mesh(int index) const = 0;         ///< throws when the sequence has no meshes
   virtual std::optional<PointTable> background() const = 0;
+  /// The share [0, 1] of the back hidden by something in front of it in frame `index`, where the
+  /// source knows it (a synthetic sequence: SyntheticSequence); nullopt elsewhere.
+  virtual std::optional<double> occluded_back_share(int /*index*/) const { return std::nullopt; }
 };
 
 }  // namespace bathbench

@@ -59,6 +59,12 @@ SyntheticSequence::SyntheticSequence(Scenario scenario, std::unique_ptr<Body> bo
   check_body(start, start.mesh.triangles.size(), origin);
   labels_ = start.triangle_label;
   labels_.insert(labels_.end(), scene_.triangle_label.begin(), scene_.triangle_label.end());
+  if (scenario_.occluder.enabled) {
+    back_extent_ = back_extent(start);
+    const SceneMesh robot = make_occluder(scenario_.occluder, back_extent_, start, 0.0);
+    occluder_triangles_ = static_cast<int>(robot.mesh.triangles.size());
+    labels_.insert(labels_.end(), robot.triangle_label.begin(), robot.triangle_label.end());
+  }
 
   info_.name = scenario_.name + "_" + scenario_.subject;
   info_.posture = scenario_.posture;
@@ -109,6 +115,8 @@ SyntheticSequence::SyntheticSequence(Scenario scenario, std::unique_ptr<Body> bo
       info_.generator[section] = effective.at(section).dump();
     }
   }
+  // The occluder only where enabled, so that the manifest without it is unchanged.
+  if (scenario_.occluder.enabled) info_.generator["occluder"] = effective.at("occluder").dump();
   const DriftSettings& d = scenario_.drift;
   if (d.trunk_sigma_deg > 0.0 || d.arm_sigma_deg > 0.0 || d.pelvis_sigma_m > 0.0) {
     info_.generator["drift"] = effective.at("drift").dump();
@@ -128,6 +136,13 @@ Mesh SyntheticSequence::posed_mesh(int index) const {
   const Eigen::Isometry3d T_camera_body =
       info_.T_chair_camera.inverse() * rigid_motion_at(scenario_, t);
   const Eigen::Isometry3d T_camera_chair = info_.T_chair_camera.inverse();
+  SceneMesh robot;  // chair frame; it touches the posed body as the chair frame sees it
+  if (scenario_.occluder.enabled) {
+    BodySurface in_chair = body;
+    const Eigen::Isometry3d T_chair_body = rigid_motion_at(scenario_, t);
+    for (auto& p : in_chair.mesh.vertices) p = (T_chair_body * p.cast<double>()).cast<float>();
+    robot = make_occluder(scenario_.occluder, back_extent_, in_chair, t);
+  }
   Mesh m;
   m.vertices.reserve(body.mesh.vertices.size() + scene_.mesh.vertices.size());
   for (const auto& p : body.mesh.vertices)
@@ -138,6 +153,13 @@ Mesh SyntheticSequence::posed_mesh(int index) const {
   const int offset = static_cast<int>(body.mesh.vertices.size());
   for (const auto& tri : scene_.mesh.triangles)
     m.triangles.push_back(tri + Eigen::Vector3i::Constant(offset));
+  if (scenario_.occluder.enabled) {
+    const int first = static_cast<int>(m.vertices.size());
+    for (const auto& p : robot.mesh.vertices)
+      m.vertices.push_back((T_camera_chair * p.cast<double>()).cast<float>());
+    for (const auto& tri : robot.mesh.triangles)
+      m.triangles.push_back(tri + Eigen::Vector3i::Constant(first));
+  }
   cached_index_ = index;
   cached_mesh_ = m;
   return m;
@@ -153,6 +175,22 @@ PointTable SyntheticSequence::frame(int index) const {
   return simulate_depth_sensor(image, labels_, info_.camera, scenario_.noise,
                                stream_seed(scenario_.seed, static_cast<uint64_t>(index)),
                                stream_seed(scenario_.seed, kPatchStream));
+}
+
+std::optional<double> SyntheticSequence::occluded_back_share(int index) const {
+  Mesh m = posed_mesh(index);
+  const RasterImage with = rasterize(m, info_.camera);
+  m.triangles.resize(m.triangles.size() - static_cast<std::size_t>(occluder_triangles_));
+  const RasterImage without = occluder_triangles_ > 0 ? rasterize(m, info_.camera) : with;
+  std::size_t back = 0, hidden = 0;
+  for (std::size_t i = 0; i < without.face.size(); ++i) {
+    if (without.face[i] < 0 || labels_[static_cast<std::size_t>(without.face[i])] != kLabelBack)
+      continue;
+    ++back;
+    hidden +=
+        with.face[i] >= 0 && labels_[static_cast<std::size_t>(with.face[i])] == kLabelOccluder;
+  }
+  return back > 0 ? static_cast<double>(hidden) / static_cast<double>(back) : 0.0;
 }
 
 std::optional<PointTable> SyntheticSequence::background() const {

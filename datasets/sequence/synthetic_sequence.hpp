@@ -24,12 +24,17 @@ class SyntheticSequence final : public SequenceSource {
 
   const SequenceInfo& info() const override { return info_; }
   PointTable frame(int index) const override;
-  Mesh mesh(int index) const override;  ///< camera frame: body triangles, then the scene's
+  /// Camera frame: body triangles, then the scene's, then the occluder's (when enabled).
+  Mesh mesh(int index) const override;
   std::optional<PointTable> background() const override;  ///< the empty chair, same camera
+  /// The share of the back the robot hides in frame `index`: back pixels of the noise-free
+  /// rendering without the occluder that show an occluder triangle once it is drawn; exactly 0
+  /// without the occluder.
+  std::optional<double> occluded_back_share(int index) const override;
 
   const Scenario& scenario() const { return scenario_; }
   int body_triangle_count() const { return body_triangles_; }
-  /// Label per triangle of the combined mesh (the same in every frame).
+  /// Label per triangle of the combined mesh (the same in every frame): body, scene, occluder.
   const std::vector<int32_t>& triangle_labels() const { return labels_; }
 
  private:
@@ -37,7 +42,9 @@ class SyntheticSequence final : public SequenceSource {
 
   Scenario scenario_;
   std::unique_ptr<Body> body_;
-  SceneMesh scene_;  // chair frame
+  SceneMesh scene_;             // chair frame
+  BackExtent back_extent_;      // where the occluder's brush goes (start posture)
+  int occluder_triangles_ = 0;  // after the scene's in the combined mesh
   SequenceInfo info_;
   int body_triangles_ = 0;
   std::vector<int32_t> labels_;
