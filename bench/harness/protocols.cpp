@@ -65,6 +65,17 @@ json run_record(const json& base, int repeat, int i, int j, const Cloud& source,
   return record;
 }
 
+// The share of the back the robot hid in the source and target frames (issue 17 item 3), where
+// the sequence knows it and has something in the view: records without an occluder stay as they
+// were.
+void put_occlusion(json& record, const SequenceSource& sequence, int i, int j) {
+  if (sequence.info().generator.count("occluder") == 0) return;
+  const std::optional<double> a = sequence.occluded_back_share(i);
+  const std::optional<double> b = sequence.occluded_back_share(j);
+  record["occluded_back_share_source"] = a ? json(*a) : json(nullptr);
+  record["occluded_back_share_target"] = b ? json(*b) : json(nullptr);
+}
+
 }  // namespace
 
 void put_failure(json& record, const std::string& status) {
@@ -219,6 +230,7 @@ std::vector<json> run_pair(const ProtocolContext& c) {
     const TimedAlign run = timed_align(c.backend, source, target, guess);
     json record = run_record(c.base, r, i, j, source, target);
     record["inputs"] = source_frame.has_ground_truth() ? "back_points" : "all_points";
+    put_occlusion(record, c.sequence, i, j);
     if (!run.ok) {
       put_failure(record, "error: " + run.error);
       record["n_points"] = truth.size();
@@ -337,6 +349,15 @@ std::vector<json> run_track(const ProtocolContext& c) {
     json nn = json::array();
     for (double value : frame_nn) nn.push_back(number_or_null(value));
     record["frame_nn_rmse_mm"] = nn;
+    put_occlusion(record, c.sequence, 0, index[last]);
+    if (info.generator.count("occluder") > 0) {
+      json hidden = json::array();
+      for (int f : frame_index) {
+        const std::optional<double> share = c.sequence.occluded_back_share(f);
+        hidden.push_back(share ? json(*share) : json(nullptr));
+      }
+      record["frame_occluded_back_share"] = hidden;
+    }
     put_metrics(record, evaluate_pair(truth[last], T_k_0, info.T_chair_camera, clouds[0].points,
                                       clouds[last].points));
     records.push_back(record);
