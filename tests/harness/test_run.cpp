@@ -46,8 +46,27 @@ class WithoutTruth final : public SequenceSource {
   SequenceInfo info_;
 };
 
+// A sequence with the robot in the view (issue 17 item 3): its manifest says so and frame i has
+// (i + 1) / 10 of its back hidden (a made-up share the records must carry as given).
+class WithOccluder final : public SequenceSource {
+ public:
+  explicit WithOccluder(std::unique_ptr<SequenceSource> inner) : inner_(std::move(inner)) {
+    info_ = inner_->info();
+    info_.generator["occluder"] = "{}";
+  }
+  const SequenceInfo& info() const override { return info_; }
+  PointTable frame(int index) const override { return inner_->frame(index); }
+  Mesh mesh(int index) const override { return inner_->mesh(index); }
+  std::optional<PointTable> background() const override { return inner_->background(); }
+  std::optional<double> occluded_back_share(int index) const override { return (index + 1) / 10.0; }
+
+ private:
+  std::unique_ptr<SequenceSource> inner_;
+  SequenceInfo info_;
+};
+
 // "scenario": "fake" with set keys frames, bend_mm, samples (per triangle), no_truth (any value:
-// the sequence as recorded data, WithoutTruth).
+// the sequence as recorded data, WithoutTruth), occluded (any value: WithOccluder).
 std::unique_ptr<SequenceSource> open_fake(const SequenceSpec& spec) {
   test::FakeMotion motion;
   motion.total_angle_deg = 3.0;
@@ -57,6 +76,7 @@ std::unique_ptr<SequenceSource> open_fake(const SequenceSpec& spec) {
   if (spec.set.count("samples")) motion.samples_per_triangle = std::stoi(spec.set.at("samples"));
   auto fake = std::make_unique<test::FakeSequence>(motion);
   if (spec.set.count("no_truth")) return std::make_unique<WithoutTruth>(std::move(fake));
+  if (spec.set.count("occluded")) return std::make_unique<WithOccluder>(std::move(fake));
   return fake;
 }
 
@@ -165,6 +185,38 @@ TEST(Run, PairAndTrackRecordsCarryEveryField) {
   EXPECT_TRUE(track.contains("latency_p95_s"));
   EXPECT_NEAR(track.at("frame_rmse_mm").back().get<double>(), track.at("rmse_mm").get<double>(),
               1e-9);
+}
+
+TEST(Run, RecordsSayHowMuchOfTheBackTheOccluderHid) {
+  const Suite suite = fake_suite(
+      R"([{"scenario": "fake", "set": {"frames": 4, "occluded": 1}},
+          {"scenario": "fake", "set": {"frames": 4}}])",
+      R"(["pair", "track"])");
+  const RunOutcome outcome = run_suite(suite, quiet(), open_fake);
+  const json& runs = outcome.results.at("runs");
+  ASSERT_EQ(runs.size(), 8u);  // 2 sequences x (pair, track) x 2 repeats
+  int with = 0;
+  for (const json& run : runs) {
+    SCOPED_TRACE(run.dump());
+    if (!run.at("sequence").at("set").contains("occluded")) {
+      // Without the robot the records are as they were: no occlusion fields at all.
+      for (const auto& item : run.items())
+        EXPECT_EQ(item.key().find("occluded"), std::string::npos);
+      continue;
+    }
+    ++with;
+    EXPECT_DOUBLE_EQ(run.at("occluded_back_share_source").get<double>(), 0.1);  // frame 0
+    EXPECT_DOUBLE_EQ(run.at("occluded_back_share_target").get<double>(), 0.4);  // frame 3
+    if (run.at("protocol") == "track") {
+      const json& per_frame = run.at("frame_occluded_back_share");  // frames 1, 2, 3
+      ASSERT_EQ(per_frame.size(), 3u);
+      EXPECT_DOUBLE_EQ(per_frame[0].get<double>(), 0.2);
+      EXPECT_DOUBLE_EQ(per_frame[2].get<double>(), 0.4);
+    } else {
+      EXPECT_FALSE(run.contains("frame_occluded_back_share"));
+    }
+  }
+  EXPECT_EQ(with, 4);
 }
 
 // The baselines (baselines.hpp) run like variants after the grid: identity leaves the transform
