@@ -14,17 +14,7 @@ packages=(build-essential cmake pkg-config git
           librosbag-storage-dev libsensor-msgs-dev libstd-msgs-dev libroscpp-core-dev
           python3-open3d)  # examples/python_open3d, the exec backend's worked method (issue 18)
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "setup: installing ${missing[*]}" >&2
-  sudo_cmd=()
-  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get update
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
-fi
+scripts/install_missing.sh setup "${packages[@]}"
 
 build_dir=${BUILD_DIR:-build}
 jobs=${JOBS:-$(nproc)}

@@ -204,17 +204,21 @@ Points voxel_centroids(const Points& points, double voxel_m) {
   return out;
 }
 
+NnResidual aligned_nn_residual_m(const Points& source, const Eigen::Isometry3d& T_target_source,
+                                 const Points& target) {
+  Points aligned;
+  aligned.reserve(source.size());
+  for (const auto& p : source)
+    aligned.push_back((T_target_source * p.cast<double>()).cast<float>());
+  return nn_residual_m(aligned, target);
+}
+
 PairMetrics evaluate_pair(const Correspondences& truth, const Eigen::Isometry3d& T_target_source,
                           const Eigen::Isometry3d& T_chair_camera, const Points& source_back,
                           const Points& target_back) {
   PairMetrics m;
   m.n_points = static_cast<int>(truth.size());
-  Points aligned;
-  aligned.reserve(source_back.size());
-  for (const auto& p : source_back) {
-    aligned.push_back((T_target_source * p.cast<double>()).cast<float>());
-  }
-  const NnResidual full = nn_residual_m(aligned, target_back);
+  const NnResidual full = aligned_nn_residual_m(source_back, T_target_source, target_back);
   m.nn_rmse_mm = 1000.0 * full.rmse_m;
   m.nn_rmse_x_mm = 1000.0 * full.x_m;
   m.nn_rmse_y_mm = 1000.0 * full.y_m;

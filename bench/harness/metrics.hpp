@@ -43,6 +43,9 @@ struct NnResidual {
   double rmse_m, x_m, y_m, z_m;
 };
 NnResidual nn_residual_m(const Points& query, const Points& reference);
+/// nn_residual_m of `source` moved by T_target_source onto `target` (no ground truth needed).
+NnResidual aligned_nn_residual_m(const Points& source, const Eigen::Isometry3d& T_target_source,
+                                 const Points& target);
 
 /// One point per occupied cube of side `voxel_m` (cubes k * voxel_m <= p < (k + 1) * voxel_m
 /// per axis), the centroid of its points, in the order of the cubes' indices (deterministic).

@@ -5,15 +5,12 @@
 #include <random>
 #include <stdexcept>
 
+#include "datasets/synthetic/portable_random.hpp"
+
 namespace bathbench::harness {
 namespace {
 
 using nlohmann::json;
-
-// mt19937_64's output is fixed by the standard; the distributions of <random> are not.
-double uniform01(std::mt19937_64& rng) {
-  return double(rng() >> 11) * 0x1.0p-53;
-}
 
 Eigen::Vector3d on_sphere(std::mt19937_64& rng) {
   const double z = 2.0 * uniform01(rng) - 1.0;

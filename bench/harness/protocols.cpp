@@ -322,8 +322,7 @@ std::vector<json> run_track(const ProtocolContext& c) {
       frame_floor.push_back(at_k.floor_rmse_mm);
       // The step's fit to the next frame's surface (NN residual, no ground truth needed).
       frame_nn.push_back(
-          evaluate_pair({}, increment, info.T_chair_camera, clouds[k - 1].points, clouds[k].points)
-              .nn_rmse_mm);
+          1e3 * aligned_nn_residual_m(clouds[k - 1].points, increment, clouds[k].points).rmse_m);
     }
     double total_s = 0.0;
     for (double t : latency) total_s += t;

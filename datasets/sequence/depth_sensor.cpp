@@ -6,21 +6,13 @@
 #include <random>
 #include <stdexcept>
 
+#include "datasets/synthetic/portable_random.hpp"
+
 namespace bathbench {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925;
 constexpr double kRadToDeg = 360.0 / kTwoPi;
-
-// Portable draws (std:: distributions differ between standard libraries).
-double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
-}
-double normal(std::mt19937_64& rng) {      // Box-Muller, two draws per value
-  const double u1 = 1.0 - uniform01(rng);  // (0, 1]
-  const double u2 = uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
-}
 
 double quantize(double z, double step) {
   return step > 0.0 ? std::round(z / step) * step : z;
@@ -48,7 +40,7 @@ std::vector<float> correlated_field(int w, int h, double length_px, uint64_t see
   for (double& g : kernel) g /= std::sqrt(norm2);  // unit variance per axis
   const int W = w + 2 * r, H = h + 2 * r;
   std::vector<double> white(static_cast<std::size_t>(W) * H);
-  for (double& v : white) v = normal(rng);
+  for (double& v : white) v = standard_normal(rng);
   std::vector<double> rows(static_cast<std::size_t>(w) * H, 0.0);  // smoothed along x
   for (int y = 0; y < H; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -147,7 +139,7 @@ PointTable simulate_depth_sensor(const RasterImage& img, const std::vector<int32
       if (img.face[i] < 0) continue;
       // Five draws for every covered pixel, used or not, so streams never shift.
       const double r_drop = uniform01(rng);
-      const double r_noise = normal(rng);
+      const double r_noise = standard_normal(rng);
       const double r_fly = uniform01(rng);
       const double r_mix = uniform01(rng);
       const double z_true = img.depth[i];

@@ -7,6 +7,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "datasets/synthetic/portable_random.hpp"
+
 // Stature and mass by sex and age: the US National Health and Nutrition Examination Survey
 // 2015-2018, "Anthropometric Reference Data for Children and Adults: United States, 2015-2018"
 // (Fryar, Carroll, Gu, Afful & Ogden, Vital Health Stat 3(46), 2021), means for the age groups
@@ -38,16 +40,6 @@ const SurveyBand& band_for(const std::array<SurveyBand, 5>& table, double age) {
   return table[i];
 }
 
-// Uniform in [0, 1) and standard normals from the 64-bit Mersenne Twister, whose output the C++
-// standard fixes (std::uniform_real_distribution and std::normal_distribution are not).
-double uniform(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-double normal(std::mt19937_64& rng) {
-  const double u1 = 1.0 - uniform(rng), u2 = uniform(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
-
 }  // namespace
 
 std::vector<Subject> sample_population(int count, uint64_t seed,
@@ -74,8 +66,8 @@ std::vector<Subject> sample_population(int count, uint64_t seed,
     char name[16];
     std::snprintf(name, sizeof name, "%02d", i + 1);
     s.name = settings.name_prefix + name;
-    s.sex = uniform(rng) < settings.female_share ? "female" : "male";
-    const double pick = uniform(rng);
+    s.sex = uniform01(rng) < settings.female_share ? "female" : "male";
+    const double pick = uniform01(rng);
     double acc = 0.0;
     const AgeBand* band = &settings.bands.back();
     for (const AgeBand& b : settings.bands) {
@@ -85,14 +77,15 @@ std::vector<Subject> sample_population(int count, uint64_t seed,
         break;
       }
     }
-    s.age_years = std::round(band->min_years + uniform(rng) * (band->max_years - band->min_years));
+    s.age_years =
+        std::round(band->min_years + uniform01(rng) * (band->max_years - band->min_years));
     const bool female = s.sex == "female";
     const SurveyBand& survey = band_for(female ? kWomen : kMen, s.age_years);
     const double stature =
-        survey.stature_m + (female ? kStatureSdWomen : kStatureSdMen) * normal(rng);
+        survey.stature_m + (female ? kStatureSdWomen : kStatureSdMen) * standard_normal(rng);
     // Log-normal with the survey's mean: the median is mean * exp(-sd^2 / 2).
-    const double mass =
-        survey.mass_kg * std::exp(kMassLogSd * normal(rng) - 0.5 * kMassLogSd * kMassLogSd);
+    const double mass = survey.mass_kg *
+                        std::exp(kMassLogSd * standard_normal(rng) - 0.5 * kMassLogSd * kMassLogSd);
     s.stature_m = std::round(std::clamp(stature, 1.40, 2.05) * 1000.0) / 1000.0;
     s.mass_kg = std::round(std::clamp(mass, 38.0, 160.0) * 10.0) / 10.0;
     out.push_back(s);

@@ -11,23 +11,6 @@ namespace {
 
 using nlohmann::json;
 
-// Nearest rank of the finite values; NaN for none.
-double rank(std::vector<double> v, double share) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const auto k = static_cast<std::size_t>(std::ceil(share * double(v.size())));
-  return v[std::min(v.size(), std::max<std::size_t>(k, 1)) - 1];
-}
-
-double median(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 struct Pooled {
   FrontPoint p;
   std::vector<double> gaps, latencies;
@@ -101,11 +84,11 @@ std::vector<FrontPoint> front_points(const json& results) {
   for (const std::string& key : order) {
     Pooled& q = pooled.at(key);
     q.p.frames = static_cast<int>(q.gaps.size());
-    q.p.accuracy_mm = median(q.gaps);
-    q.p.accuracy_p95_mm = rank(q.gaps, 0.95);
+    q.p.accuracy_mm = finite_median(q.gaps);
+    q.p.accuracy_p95_mm = finite_percentile(q.gaps, 0.95);
     q.p.success = q.p.records > 0 ? double(q.within) / q.p.records : NAN;
-    q.p.latency_median_s = median(q.latencies);
-    q.p.latency_p99_s = rank(q.latencies, 0.99);
+    q.p.latency_median_s = finite_median(q.latencies);
+    q.p.latency_p99_s = finite_percentile(q.latencies, 0.99);
     points.push_back(q.p);
   }
   for (FrontPoint& p : points) {

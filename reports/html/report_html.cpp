@@ -13,6 +13,7 @@
 #include "reports/html/fronts_charts.hpp"
 #include "reports/html/markdown.hpp"
 #include "reports/html/perturbation_charts.hpp"
+#include "reports/html/record_fields.hpp"
 #include "reports/html/session_charts.hpp"
 #include "reports/html/svg_chart.hpp"
 
@@ -60,13 +61,6 @@ std::string fixed(double v, int digits) {
   char t[64];
   std::snprintf(t, sizeof t, "%.*f", digits, v);
   return t;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // ---- the runs, grouped by posture and variant (the tables' order) ----
@@ -127,7 +121,8 @@ std::vector<double> numbers(const std::vector<const json*>& runs, const std::str
 BarValue median_bar(const std::vector<const json*>& runs, const std::string& key) {
   const auto v = numbers(runs, key);
   if (v.empty()) return {};
-  return {median(v), *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+  return {finite_median(v), *std::min_element(v.begin(), v.end()),
+          *std::max_element(v.begin(), v.end())};
 }
 
 BarChart chart_for(const Grouped& g, const std::string& key, const std::string& title,
@@ -177,7 +172,7 @@ std::string charts_section(const Grouped& g) {
       const auto it = g.cells.find({p, v});
       if (it != g.cells.end()) all.insert(all.end(), it->second.begin(), it->second.end());
     }
-    total.reference.push_back(median(numbers(all, "floor_rmse_mm")));
+    total.reference.push_back(finite_median(numbers(all, "floor_rmse_mm")));
   }
   double shared = 0.0;
   for (const auto& c : axes) shared = std::max(shared, nice_axis_max(c));
@@ -209,8 +204,9 @@ std::string derived_tables(const Grouped& g) {
       const auto it = g.cells.find({p, v});
       const auto none = std::vector<const json*>{};
       const auto& runs = it == g.cells.end() ? none : it->second;
-      s << "<td class=\"num\">" << fixed(median(numbers(runs, "runtime_s")), 3)
-        << "</td><td class=\"num\">" << fixed(median(numbers(runs, "rmse_mm")), 2) << "</td>";
+      s << "<td class=\"num\">" << fixed(finite_median(numbers(runs, "runtime_s")), 3)
+        << "</td><td class=\"num\">" << fixed(finite_median(numbers(runs, "rmse_mm")), 2)
+        << "</td>";
     }
     s << "</tr>\n";
   }

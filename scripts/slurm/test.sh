@@ -20,18 +20,7 @@ bathbench=$repo/${BUILD_DIR:-build}/bin/bathbench
 suite=$repo/tests/slurm/tiny_suite.json
 [[ -x $bathbench ]] || { echo "slurm test: $bathbench: not built (scripts/setup.sh)" >&2; exit 2; }
 
-packages=(slurm-wlm munge)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "slurm test: installing ${missing[*]}" >&2
-  sudo_cmd=()
-  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get update
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
-fi
+scripts/install_missing.sh "slurm test" slurm-wlm munge
 [[ $(id -u) -eq 0 ]] || { echo "slurm test: slurmd must run as root" >&2; exit 2; }
 
 tmp=$(mktemp -d /tmp/bathbench-slurm.XXXXXX)
