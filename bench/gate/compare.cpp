@@ -67,7 +67,9 @@ Value median_field(const Cell& cell, const char* key) {
 // The share of a cell's records whose boolean `flag` is true (the perturbation protocol's
 // `success`); none for an empty cell.
 Value share_true(const Cell& cell, const char* flag) {
-  if (cell.runs.empty()) return std::nullopt;
+  const bool any = std::any_of(cell.runs.begin(), cell.runs.end(),
+                               [flag](const json& run) { return run.contains(flag); });
+  if (!any) return std::nullopt;  // no run records it (an older results file)
   const auto n = std::count_if(cell.runs.begin(), cell.runs.end(), [flag](const json& run) {
     const auto it = run.find(flag);
     return it != run.end() && it->is_boolean() && it->get<bool>();
@@ -457,6 +459,9 @@ Comparison compare_results(const json& baseline, const json& current, const Tole
     if (b.key.protocol == "perturbation") {  // the starts that still reach the floor (issue 13)
       cell.rows.push_back(share_row("reached_floor_share", share_true(b, "success"),
                                     share_true(c, "success"), tol));
+      // ...and the starts that still end where the backend ends from the answer (its basin).
+      cell.rows.push_back(share_row("returned_home_share", share_true(b, "returned"),
+                                    share_true(c, "returned"), tol));
     }
     for (const char* key : {"rmse_mm", "rmse_x_mm", "rmse_y_mm", "rmse_z_mm"}) {
       cell.rows.push_back(accuracy_row(key, median_field(b, key), median_field(c, key), tol));

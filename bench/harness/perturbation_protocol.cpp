@@ -68,6 +68,20 @@ std::vector<json> run_perturbation(const ProtocolContext& c) {
     if (c.stop_requested()) return records;
     timed_align(c.backend, source, target, T_best);
   }
+  // Home: where the backend settles when started at the answer. A registration settles on its
+  // own optimum of a bending back, which may lie millimetres from the rigid floor, so
+  // `returned` (back within the margin of home) asks whether the start changes the answer —
+  // its basin — where `success` asks for the floor itself.
+  double home_mm = NAN;
+  {
+    TimedAlign home = timed_align(c.backend, source, target, T_best);
+    if (home.ok && keeps_start) home.result.T_target_source = T_best;
+    if (home.ok && home.result.status == "ok") {
+      home_mm = evaluate_pair(truth, home.result.T_target_source, info.T_chair_camera,
+                              source.points, target.points)
+                    .rmse_mm;
+    }
+  }
   // The runner counts warm-up + repeats ticks per cell: spread them over the grid.
   const int ticks = c.warmup + c.repeats;
   const int total = int(grid.angles_deg.size() * grid.offsets_mm.size()) * grid.draws;
@@ -95,6 +109,7 @@ std::vector<json> run_perturbation(const ProtocolContext& c) {
           put_failure(record, "error: " + run.error);
           record["n_points"] = truth.size();
           record["success"] = false;
+          record["returned"] = false;
         } else {
           put_alignment(record, run);
           const PairMetrics m = evaluate_pair(truth, run.result.T_target_source,
@@ -102,7 +117,11 @@ std::vector<json> run_perturbation(const ProtocolContext& c) {
           put_metrics(record, m);
           record["success"] = run.result.status == "ok" && std::isfinite(m.rmse_mm) &&
                               m.rmse_mm <= m.floor_rmse_mm + grid.success_margin_mm;
+          record["returned"] = run.result.status == "ok" && std::isfinite(m.rmse_mm) &&
+                               std::isfinite(home_mm) &&
+                               m.rmse_mm <= home_mm + grid.success_margin_mm;
         }
+        record["home_rmse_mm"] = std::isfinite(home_mm) ? json(home_mm) : json(nullptr);
         record["success_margin_mm"] = grid.success_margin_mm;
         records.push_back(record);
         ++done;

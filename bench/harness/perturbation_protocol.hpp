@@ -5,7 +5,8 @@
 // rotation of every grid angle about a random axis through the source's centroid, then a shift
 // of every grid offset along a random direction (both uniform on the sphere, `draws` seeded
 // draws per grid cell). A run succeeds when its ground-truth RMSE is within the rigid floor plus
-// the margin. One record per draw; the `identity` baseline keeps the perturbed start (doing
+// the margin; it has returned when it is within the margin of where the backend ends when
+// started at the answer itself (`home_rmse_mm`: one extra registration per cell). One record per draw; the `identity` baseline keeps the perturbed start (doing
 // nothing), the `rigid_oracle` returns the answer (the best possible).
 #include <nlohmann/json.hpp>
 #include <vector>

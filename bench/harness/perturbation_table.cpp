@@ -3,6 +3,7 @@
 // angle (over every offset) and by starting offset (over every angle); the whole grid is in the
 // CSV and in report.html's heat maps.
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -19,15 +20,23 @@ using nlohmann::json;
 
 struct Tally {
   int runs = 0, successes = 0;
+  int with_home = 0, returned = 0;         // records carrying `returned` (older runs do not)
   std::vector<double> rmse_mm, runtime_s;  // of the successful runs
   void add(const json& r) {
     ++runs;
+    if (r.contains("returned")) {
+      ++with_home;
+      returned += r.value("returned", false) ? 1 : 0;
+    }
     if (!r.value("success", false)) return;
     ++successes;
     rmse_mm.push_back(json_number(r, "rmse_mm"));
     runtime_s.push_back(json_number(r, "runtime_s"));
   }
   std::string share() const { return runs == 0 ? "–" : fixed(100.0 * successes / runs, 0); }
+  std::string returned_share() const {
+    return with_home == 0 ? "–" : fixed(100.0 * returned / with_home, 0);
+  }
 };
 
 std::string name_of(const json& r) {
@@ -65,18 +74,21 @@ Table perturbation_table(const json& results) {
         "the sphere, seeded). Success: ground-truth RMSE within the rigid floor + "
      << fixed(margin, 1)
      << " mm. Shares of successful starts in %: over the whole grid, by angle (every offset) "
-        "and by offset (every angle); the median ground-truth RMSE and runtime of the "
-        "successful runs. `identity` keeps the start (doing nothing), `rigid_oracle` returns "
+        "and by offset (every angle). Returned: the share of starts ending within the same "
+        "margin of home, where the backend ends when started at the answer itself (home − "
+        "floor: how far that lies above the floor; a registration settles on its own optimum "
+        "of a bending back). The median ground-truth RMSE and runtime of the successful runs. "
+        "`identity` keeps the start (doing nothing), `rigid_oracle` returns "
         "the answer. The whole grid: the CSV and report.html.\n\n"
      << meta_line(results) << "\n";
   csv << "scenario,subject,variant,baseline,angle_deg,offset_mm,runs,successes,success_rate,"
-         "median_rmse_mm,median_runtime_s\n";
+         "returned,returned_rate,home_minus_floor_mm,median_rmse_mm,median_runtime_s\n";
   for (const Sequence& s : sequences) {
     md << "\n## " << s.first << "\n\n| backend | all |";
     for (double a : angles) md << " " << fixed(a, 0) << "° |";
     for (double o : offsets) md << " " << fixed(o, 0) << " mm |";
-    md << " RMSE (mm) | runtime (s) |\n|---|---:|";
-    for (std::size_t k = 0; k < angles.size() + offsets.size() + 2; ++k) md << "---:|";
+    md << " returned | home − floor (mm) | RMSE (mm) | runtime (s) |\n|---|---:|";
+    for (std::size_t k = 0; k < angles.size() + offsets.size() + 4; ++k) md << "---:|";
     md << "\n";
     for (const std::string& v : variants[s]) {
       const auto& mine = runs[{s, v}];
@@ -92,18 +104,24 @@ Table perturbation_table(const json& results) {
         cells[{a, o}].add(*r);
       }
       const bool baseline = mine.front()->value("baseline", false);
+      const double home_gap =
+          json_number(*mine.front(), "home_rmse_mm") - json_number(*mine.front(), "floor_rmse_mm");
       md << "| " << v << (baseline ? " *(baseline)*" : "") << " | " << all.share() << " |";
       for (double a : angles) md << " " << by_angle[a].share() << " |";
       for (double o : offsets) md << " " << by_offset[o].share() << " |";
-      md << " " << (all.successes ? fixed(median(all.rmse_mm), 2) : "–") << " | "
+      md << " " << all.returned_share() << " | "
+         << (std::isfinite(home_gap) ? fixed(home_gap, 2) : "–") << " | "
+         << (all.successes ? fixed(median(all.rmse_mm), 2) : "–") << " | "
          << (all.successes ? fixed(median(all.runtime_s), 3) : "–") << " |\n";
       for (const auto& [key, t] : cells) {
         csv << s.first << "," << s.second << "," << json_text(*mine.front(), "variant") << ","
             << (baseline ? "true" : "false") << "," << csv_number(key.first) << ","
             << csv_number(key.second) << "," << t.runs << "," << t.successes << ","
             << csv_number(double(t.successes) / t.runs) << ","
-            << csv_number(t.successes ? median(t.rmse_mm) : NAN) << ","
-            << csv_number(t.successes ? median(t.runtime_s) : NAN) << "\n";
+            << (t.with_home ? std::to_string(t.returned) : "") << ","
+            << csv_number(t.with_home ? double(t.returned) / t.with_home : NAN) << ","
+            << csv_number(home_gap) << "," << csv_number(t.successes ? median(t.rmse_mm) : NAN)
+            << "," << csv_number(t.successes ? median(t.runtime_s) : NAN) << "\n";
       }
     }
   }

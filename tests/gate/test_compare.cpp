@@ -163,6 +163,30 @@ TEST(GateCompare, PerturbationStartsThatNoLongerReachTheFloorAreARegression) {
   EXPECT_EQ(c.regressions(), 1);
 }
 
+// The share of starts returning to the backend's own answer-start result is gated the same
+// way; a baseline file from before the field existed reports it as new, not as a regression.
+TEST(GateCompare, PerturbationStartsThatNoLongerReturnHomeAreARegression) {
+  json baseline =
+      with_protocol_cells(make_results(), "perturbation", {{"success", false}, {"returned", true}});
+  EXPECT_EQ(compare(baseline, baseline).regressions(), 0);
+  json current = baseline;
+  bool first = true;
+  edit_cell(current, "icp", "tilt", "perturbation", [&](json& r) {
+    if (first) r["returned"] = false;
+    first = false;
+  });
+  const Comparison c = compare(baseline, current);
+  EXPECT_EQ(row_of(c, "icp", "tilt", "perturbation", "returned_home_share").verdict,
+            Verdict::kRegressed);
+  EXPECT_EQ(c.regressions(), 1);
+
+  json older = with_protocol_cells(make_results(), "perturbation", {{"success", false}});
+  const MetricRow row =
+      row_of(compare(older, baseline), "icp", "tilt", "perturbation", "returned_home_share");
+  EXPECT_EQ(row.verdict, Verdict::kInfo);
+  EXPECT_EQ(row.change, "new");
+}
+
 // A tracking path falling from ~100 % to 35 % within tolerance on the frames after the
 // reference (the arch regression of issue 13) fails the gate, and so does its RMSE.
 TEST(GateCompare, ScoredPathShareFallingToAThirdIsARegression) {

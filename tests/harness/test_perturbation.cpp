@@ -101,14 +101,25 @@ TEST(Perturbation, DoingNothingSucceedsOnlyFromTheAnswerAndTheOracleEverywhere) 
       }
     }
     if (v == "icp" && angle == 0.0 && offset == 0.0) icp_near += r.at("success").get<bool>();
+    // Home is where the backend ends from the answer: the floor itself for both baselines
+    // (doing nothing there keeps the answer), so for them returning is succeeding.
+    ASSERT_TRUE(r.at("home_rmse_mm").is_number());
+    if (v != "icp") {
+      EXPECT_NEAR(r.at("home_rmse_mm").get<double>(), r.at("floor_rmse_mm").get<double>(), 1e-6);
+      EXPECT_EQ(r.at("returned").get<bool>(), r.at("success").get<bool>());
+    } else if (angle == 0.0 && offset == 0.0) {
+      EXPECT_TRUE(r.at("returned").get<bool>());  // the same start as home
+    }
   }
   EXPECT_EQ(records, 3 * 2 * 2 * 2);  // variants x angles x offsets x draws
   EXPECT_EQ(icp_near, 2);             // ICP started at the answer stays there
 
   const Table t = perturbation_table(results);
   EXPECT_NE(t.markdown.find("| identity *(baseline)* | 25 |"), std::string::npos) << t.markdown;
+  // ...and in the "returned" column: 25 % again, home − floor 0.00 mm.
+  EXPECT_NE(t.markdown.find("| 25 | 0.00 |"), std::string::npos) << t.markdown;
   EXPECT_NE(t.markdown.find("| rigid_oracle *(baseline)* | 100 |"), std::string::npos);
-  EXPECT_NE(t.csv.find("tilt_s1,s1,identity,true,30,100,2,0,0,"), std::string::npos) << t.csv;
+  EXPECT_NE(t.csv.find("tilt_s1,s1,identity,true,30,100,2,0,0,0,0,0,"), std::string::npos) << t.csv;
 }
 
 TEST(Perturbation, TheSuitesGridIsChecked) {
