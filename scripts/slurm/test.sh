@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The Slurm path, end to end, on this machine (issue 20; CI runs it from .ci/run). Brings up a
-# one-node cluster from Debian's packages (installed when missing: slurm-wlm, munge; needs
-# root) — munged, slurmctld and slurmd started here with a generated slurm.conf in a temporary
-# folder, no systemd — then:
+# one-node cluster (scripts/slurm/local_cluster.sh: munged, slurmctld and slurmd from
+# Debian's slurm-wlm and munge, installed when missing, with a generated slurm.conf in a
+# temporary folder, no systemd; needs root), then:
 #   1. submit.sh runs tests/slurm/tiny_suite.json as 3 shards (2 at a time on the 2 CPUs);
 #   2. shard 2 is cancelled mid-run (scancel: SIGTERM, SIGKILL KillWait s later, as at a time
 #      limit): it must keep the runs it finished (complete: false, exit 143) and the merge
@@ -20,29 +20,19 @@ bathbench=$repo/${BUILD_DIR:-build}/bin/bathbench
 suite=$repo/tests/slurm/tiny_suite.json
 [[ -x $bathbench ]] || { echo "slurm test: $bathbench: not built (scripts/setup.sh)" >&2; exit 2; }
 
-scripts/install_missing.sh "slurm test" slurm-wlm munge
 [[ $(id -u) -eq 0 ]] || { echo "slurm test: slurmd must run as root" >&2; exit 2; }
 
 tmp=$(mktemp -d /tmp/bathbench-slurm.XXXXXX)
-daemons=()
+cluster=$tmp/cluster
 cleanup() {
   local rc=$?
   set +e
-  # Jobs first, while slurmctld still answers (their processes end with them), then the
-  # daemons this script started, by pid.
-  if [[ -n ${SLURM_CONF:-} ]]; then
-    scancel --quiet --user=root 2>/dev/null || true
-    for _ in $(seq 60); do [[ -z $(squeue -h 2>/dev/null) ]] && break; sleep 0.5; done
-  fi
   [[ -n ${single:-} ]] && kill "$single" 2>/dev/null && wait "$single" 2>/dev/null
-  for pid in "${daemons[@]}"; do kill "$pid" 2>/dev/null || true; done
-  for pid in "${daemons[@]}"; do
-    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    kill -KILL "$pid" 2>/dev/null || true
-  done
+  # Its jobs, then the daemons (scripts/slurm/local_cluster.sh down).
+  [[ -f $cluster/slurm.conf ]] && scripts/slurm/local_cluster.sh down "$cluster"
   if ((rc != 0)); then
     echo "slurm test: FAILED (exit $rc); logs in $tmp" >&2
-    tail -n 5 "$tmp"/*.log "$tmp"/out/logs/* 2>/dev/null >&2 || true
+    tail -n 5 "$cluster"/*.log "$tmp"/out/logs/* 2>/dev/null >&2 || true
   elif [[ -z ${KEEP:-} ]]; then
     rm -rf "$tmp"
   fi
@@ -53,69 +43,12 @@ trap 'exit 130' INT
 trap 'exit 143' TERM
 
 fail() { echo "slurm test: $*" >&2; exit 1; }
-# wait_for SECONDS WHAT COMMAND...: polls COMMAND until it succeeds.
-wait_for() {
-  local limit=$1 what=$2 start=$SECONDS
-  shift 2
-  until "$@"; do
-    ((SECONDS - start < limit)) || fail "$what: not within $limit s"
-    sleep 0.2
-  done
-}
-# Two free TCP ports (bound together, so they differ), for slurmctld and slurmd.
-read -r ctld_port slurmd_port < <(python3 -c 'import socket
-s = [socket.socket() for _ in range(2)]
-for x in s: x.bind(("127.0.0.1", 0))
-print(*[x.getsockname()[1] for x in s])')
+source scripts/slurm/wait_for.sh
 
-# Munge: a fresh key, its socket in $tmp (--force: we are root).
-dd if=/dev/urandom of="$tmp/munge.key" bs=1024 count=1 status=none
-chmod 400 "$tmp/munge.key"
-munged --foreground --force --key-file="$tmp/munge.key" --socket="$tmp/munge.sock" \
-  --pid-file="$tmp/munged.pid" --seed-file="$tmp/munged.seed" >"$tmp/munged.log" 2>&1 &
-daemons+=($!)
-wait_for 10 "munged" test -S "$tmp/munge.sock"
-
-node=$(hostname -s)
-mkdir -p "$tmp/state" "$tmp/spool"
-cat >"$tmp/slurm.conf" <<EOF
-# One node, 2 one-CPU slots (CR_CPU), no cgroups, no accounting, no systemd.
-ClusterName=bathbench-test
-SlurmctldHost=$node(127.0.0.1)
-SlurmctldPort=$ctld_port
-SlurmdPort=$slurmd_port
-SlurmUser=root
-SlurmdUser=root
-AuthType=auth/munge
-CredType=cred/munge
-AuthInfo=socket=$tmp/munge.sock
-StateSaveLocation=$tmp/state
-SlurmdSpoolDir=$tmp/spool
-SlurmctldPidFile=$tmp/slurmctld.pid
-SlurmdPidFile=$tmp/slurmd.pid
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
-JobCompType=jobcomp/none
-MpiDefault=none
-SwitchType=switch/none
-ReturnToService=2
-KillWait=20
-MinJobAge=3600
-NodeName=$node NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
-PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
-EOF
-export SLURM_CONF=$tmp/slurm.conf
-slurmctld -D -f "$SLURM_CONF" >"$tmp/slurmctld.log" 2>&1 &
-daemons+=($!)
-slurmd -D -f "$SLURM_CONF" -N "$node" >"$tmp/slurmd.log" 2>&1 &
-daemons+=($!)
-node_idle() { [[ $(sinfo -h -n "$node" -o %T 2>/dev/null) == idle ]]; }
-wait_for 60 "node $node idle" node_idle
-echo "slurm test: cluster up (node $node, $tmp)" >&2
+# One node, 2 one-CPU slots.
+export_conf=$(scripts/slurm/local_cluster.sh up "$cluster" 2)
+eval "$export_conf"
+echo "slurm test: cluster up ($SLURM_CONF)" >&2
 
 # The reference, one process, while the cluster works.
 "$bathbench" run --suite "$suite" --out "$tmp/single" --quiet 2>"$tmp/single.log" &
