@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 #include "algorithms/registration/registry.hpp"
 #include "bench/harness/run_matrix.hpp"
@@ -227,7 +228,15 @@ TEST(Suite, ShippedSuitesParseAndNameExistingFilesAndBackends) {
   EXPECT_EQ(paper.protocols, (std::vector<std::string>{"pair", "scene"}));
   // pair: 8 x 3 variants; scene: 8 x paper; then 8 x 2 protocols x 2 baselines
   EXPECT_EQ(build_matrix(paper).size(), 64u);
-  Suite all = load_suite(kSuites + "variants.json", "out");
+  // The variants report holds every registered backend (exec through the Python example), so a
+  // new backend that is not added to it fails here.
+  const Suite variants = load_suite(kSuites + "variants.json", "out");
+  std::set<std::string> in_variants;
+  for (const auto& v : variants.variants) in_variants.insert(v.backend);
+  for (const std::string& name : backend_names()) EXPECT_TRUE(in_variants.count(name)) << name;
+  json every = minimal();
+  every["variants"] = "all";
+  Suite all = parse_suite(every, "x.json", "out");
   expand_all_variants(all, backend_names());
   EXPECT_EQ(all.variants.size(), backend_names().size() - 1);  // all but exec (no command)
   for (const auto& v : all.variants) EXPECT_NE(v.backend, "exec");
