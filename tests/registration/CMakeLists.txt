@@ -1,5 +1,9 @@
 bathbench_test(test_registration_backends SOURCES test_backends.cpp
                LIBS bathbench_registration bathbench_patch)
+# Issue 12 item 5: every registered backend keeps one contract (known motion, same bytes,
+# settings round trip) without this file naming it.
+bathbench_test(test_registration_contract SOURCES test_backend_contract.cpp
+               LIBS bathbench_registration bathbench_patch)
 # Issue 16: every registered backend through every class of bad input, each case in a child.
 bathbench_test(test_registration_bad_inputs SOURCES test_bad_inputs.cpp
                LIBS bathbench_registration bathbench_patch)
