@@ -11,6 +11,7 @@
 
 #include "algorithms/registration/registry.hpp"
 #include "datasets/patch/back_patch.hpp"
+#include "tests/registration/patch_cloud.hpp"
 
 namespace bathbench {
 namespace {
@@ -23,12 +24,7 @@ Eigen::Isometry3d motion(double deg, const Eigen::Vector3d& axis, double m,
          Eigen::AngleAxisd(deg * M_PI / 180.0, axis.normalized()) * Eigen::Translation3d(-centre);
 }
 
-Cloud patch_cloud(std::uint64_t seed, const Eigen::Isometry3d& T) {
-  Cloud cloud;
-  cloud.points = sample_back_patch(BackPatchSettings{}, seed, T);
-  cloud.sensor_origin = Eigen::Vector3f::Zero();
-  return cloud;
-}
+using test::patch_cloud;
 
 // The truth of every case: 8 degrees and 30 mm; the guess 1.5 degrees and 4 mm off it (about
 // what a tracker sees between frames of a fast motion, and well inside a coarse stage's reach).

@@ -6,6 +6,7 @@
 
 #include "algorithms/registration/registry.hpp"
 #include "datasets/patch/back_patch.hpp"
+#include "tests/registration/patch_cloud.hpp"
 
 namespace bathbench {
 namespace {
@@ -25,12 +26,7 @@ Eigen::Isometry3d known_motion(const Motion& m) {
          Eigen::AngleAxisd(m.rotation_deg * M_PI / 180.0, axis) * Eigen::Translation3d(-centre);
 }
 
-Cloud patch_cloud(std::uint64_t seed, const Eigen::Isometry3d& T) {
-  Cloud cloud;
-  cloud.points = sample_back_patch(BackPatchSettings{}, seed, T);
-  cloud.sensor_origin = Eigen::Vector3f::Zero();
-  return cloud;
-}
+using test::patch_cloud;
 
 struct Error {
   double rotation_deg;
