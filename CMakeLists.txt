@@ -19,6 +19,7 @@ option(BATHBENCH_WERROR "Treat warnings in bathbench's own code as errors" OFF)
 # `bathbench import --realsense FILE.bag` (issue 18) needs Debian's ROS 1 bag and message
 # libraries (scripts/setup.sh installs them); OFF builds without it and the command says so.
 option(BATHBENCH_ROSBAG "RealSense .bag import with Debian's ROS 1 libraries" ON)
+option(BATHBENCH_ROS2BAG "ROS 2 bag (sqlite3 storage) import with Debian's libsqlite3" ON)
 # Hardening builds (issue 16; fuzz/README.md), each in a build folder of its own.
 option(BATHBENCH_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer, stop at the first error"
        OFF)

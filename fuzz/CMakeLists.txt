@@ -12,6 +12,9 @@ bathbench_fuzzer(fuzz_pcd LIBS bathbench_io)
 bathbench_fuzzer(fuzz_ply LIBS bathbench_io)
 bathbench_fuzzer(fuzz_scenario LIBS bathbench_sequence)
 bathbench_fuzzer(fuzz_sequence LIBS bathbench_sequence bathbench_io)
+if(TARGET bathbench_ros2_bag)
+  bathbench_fuzzer(fuzz_ros2_image LIBS bathbench_ros2_bag)
+endif()
 # The suite reader alone: bathbench_harness would bring every backend (PCL, Open3D) with it.
 bathbench_fuzzer(fuzz_suite
   SOURCES ${PROJECT_SOURCE_DIR}/bench/harness/suite.cpp

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the small hand-made seeds of fuzz/corpus/ (PCD and PLY in every encoding, a sequence
-manifest for fuzz_sequence's folder); the scenario and suite seeds are copies of the project's
+manifest for fuzz_sequence's folder, ROS 2 depth Image messages); the scenario and suite seeds are copies of the project's
 own files. Deterministic: rerunning rewrites the same bytes. Run from the repository root."""
 import json
 import math
@@ -133,6 +133,38 @@ def sequence_manifest(frames, background):
     return (json.dumps(m, indent=2) + "\n").encode()
 
 
+def ros2_image(encoding, big):
+    """A sensor_msgs/msg/Image as CDR (XCDR1; each primitive aligned to its size from the
+    header's end): 64 x 48 of depth 0.5-1.3 m with a hole, the camera of fuzz_ros2_image."""
+    order, px = (">" if big else "<"), (4 if encoding == "32FC1" else 2)
+    out = bytearray([0, 0 if big else 1, 0, 0])
+    def put(fmt, v):
+        size = struct.calcsize(fmt)
+        while (len(out) - 4) % size:
+            out.append(0)
+        out.extend(struct.pack(order + fmt, v))
+    def string(text):
+        put("I", len(text) + 1)
+        out.extend(text.encode() + b"\0")
+    put("i", 1700000000)
+    put("I", 5000)
+    string("camera_depth_optical_frame")
+    put("I", 48)
+    put("I", 64)
+    string(encoding)
+    out.append(1 if big else 0)
+    put("I", 64 * px)
+    pixels = bytearray()
+    for v in range(48):
+        for u in range(64):
+            z = 0.0 if (u < 4 and v < 4) else 0.5 + 0.8 * (u + v) / 110.0
+            pixels.extend(struct.pack(order + "f", z) if px == 4 else
+                          struct.pack(order + "H", round(z / 0.001)))
+    put("I", len(pixels))
+    out.extend(pixels)
+    return bytes(out)
+
+
 def write(target, name, data):
     os.makedirs(os.path.join(CORPUS, target), exist_ok=True)
     with open(os.path.join(CORPUS, target, name), "wb") as f:
@@ -153,6 +185,8 @@ def main():
     write("ply", "mesh_le.ply", ply_mesh("binary_little_endian"))
     write("sequence", "one_frame.json", sequence_manifest(1, False))
     write("sequence", "three_frames_background.json", sequence_manifest(3, True))
+    write("ros2_image", "depth_16uc1_le.cdr", ros2_image("16UC1", False))
+    write("ros2_image", "depth_32fc1_be.cdr", ros2_image("32FC1", True))
     for target, folder in (("scenario", "scenarios/postures"), ("scenario", "tests/sequence/data"),
                            ("suite", "scenarios/suites")):
         for name in sorted(os.listdir(os.path.join(ROOT, folder))):

@@ -5,7 +5,7 @@
 # slower than 10 s, an allocation above 2 GB or an error that does not name the file fails the
 # run; the input that did it is kept in $FUZZ_BUILD_DIR/artifacts/ and the log is printed.
 #   FUZZ_BUILD_DIR=build-fuzz  FUZZ_SECONDS=30  FUZZ_SEED=1 (0: a random seed)  JOBS=$(nproc)
-#   FUZZ_TARGETS="pcd ply sequence scenario suite"  (fuzz_<name>)
+#   FUZZ_TARGETS="pcd ply sequence scenario suite ros2_image"  (fuzz_<name>)
 # Needs clang-14 and libclang-rt-14-dev (scripts/setup.sh installs them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,7 +13,7 @@ build=${FUZZ_BUILD_DIR:-build-fuzz}
 seconds=${FUZZ_SECONDS:-30}
 seed=${FUZZ_SEED:-1}
 jobs=${JOBS:-$(nproc)}
-read -r -a names <<<"${FUZZ_TARGETS:-pcd ply sequence scenario suite}"
+read -r -a names <<<"${FUZZ_TARGETS:-pcd ply sequence scenario suite ros2_image}"
 
 launcher=()
 if command -v ccache >/dev/null; then

@@ -12,6 +12,7 @@ packages=(build-essential cmake pkg-config git
           clang-14 libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh): clang and libFuzzer
           # RealSense .bag import (issue 18): Debian's ROS 1 bag reader and message headers
           librosbag-storage-dev libsensor-msgs-dev libstd-msgs-dev libroscpp-core-dev
+          libsqlite3-dev  # ROS 2 bag import (rosbag2's sqlite3 storage; Debian has no rosbag2)
           python3-open3d)  # examples/python_open3d, the exec backend's worked method (issue 18)
 
 scripts/install_missing.sh setup "${packages[@]}"

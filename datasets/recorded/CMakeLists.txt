@@ -9,6 +9,26 @@ target_include_directories(bathbench_recorded PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bathbench_recorded PUBLIC bathbench_io
                       PRIVATE PNG::PNG nlohmann_json::nlohmann_json bathbench_warnings)
 
+# bathbench_depth_image: a recorded depth image deprojected (both bag readers); the CDR reader.
+add_library(bathbench_depth_image depth_image.cpp cdr.cpp)
+target_include_directories(bathbench_depth_image PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bathbench_depth_image PUBLIC bathbench_io PRIVATE bathbench_warnings)
+
+# bathbench_ros2_bag: ROS 2 bags (rosbag2's sqlite3 storage) through Debian's libsqlite3 and
+# bathbench's own CDR reader; Debian 12 ships no rosbag2.
+if(BATHBENCH_ROS2BAG)
+  find_package(SQLite3)
+  if(NOT SQLite3_FOUND)
+    message(FATAL_ERROR
+      "BATHBENCH_ROS2BAG: sqlite3 not found. Install libsqlite3-dev (scripts/setup.sh does), or "
+      "configure with -DBATHBENCH_ROS2BAG=OFF to build without ROS 2 bag import.")
+  endif()
+  add_library(bathbench_ros2_bag ros2_bag.cpp)
+  target_include_directories(bathbench_ros2_bag PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(bathbench_ros2_bag PUBLIC bathbench_io
+                        PRIVATE bathbench_depth_image SQLite::SQLite3 bathbench_warnings)
+endif()
+
 # bathbench_realsense_bag: RealSense .bag files (ROS 1 bag v2.0) through Debian's rosbag_storage
 # and message headers. Their CMake configs are not used: rosbag_storage's pulls in ROS 2's
 # pluginlib and ament, which run Python at configure time, and their pkg-config files name a
@@ -49,5 +69,5 @@ if(BATHBENCH_ROSBAG)
   add_library(bathbench_realsense_bag realsense_bag.cpp)
   target_include_directories(bathbench_realsense_bag PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(bathbench_realsense_bag PUBLIC bathbench_io
-                        PRIVATE bathbench_ros1 bathbench_warnings)
+                        PRIVATE bathbench_depth_image bathbench_ros1 bathbench_warnings)
 endif()

@@ -18,6 +18,8 @@
 #include <regex>
 #include <stdexcept>
 
+#include "datasets/recorded/depth_image.hpp"
+
 namespace bathbench {
 namespace {
 
@@ -143,22 +145,10 @@ void RealsenseBag::open(RealsenseBagSummary& summary) {
 
   rosbag::View depth(bag_, rosbag::TopicQuery(depth_topic));
   for (const rosbag::MessageInstance& m : depth) depth_.push_back(m);
-  if (depth_.empty()) bad(path_, depth_topic + ": no frames");
-  const double t0 = depth_.front().getTime().toSec();
-  for (std::size_t i = 0; i < depth_.size(); ++i) {
-    const double t = depth_[i].getTime().toSec() - t0;
-    if (i > 0 && !(t > info_.frame_times_s.back())) {
-      bad(path_, depth_topic + ": frame " + std::to_string(i) + "'s time does not increase");
-    }
-    info_.frame_times_s.push_back(t);
-  }
-  info_.frame_count = static_cast<int>(depth_.size());
-  const double span = info_.frame_times_s.back();
-  info_.fps = depth_.size() > 1 ? static_cast<double>(depth_.size() - 1) / span : 30.0;
+  std::vector<double> times;
+  for (const rosbag::MessageInstance& m : depth_) times.push_back(m.getTime().toSec());
+  set_recorded_frames(info_, times, path_ + ": " + depth_topic);
   info_.name = fs::path(path_).stem().string();
-  info_.posture = "";
-  info_.has_meshes = false;
-  info_.has_background = false;
   const auto first = depth_.front().instantiate<sensor_msgs::Image>();
   if (!first) bad(path_, depth_topic + ": expected sensor_msgs/Image");
   encoding_ = first->encoding;
@@ -187,47 +177,19 @@ PointTable RealsenseBag::frame(int index) const {
     throw std::runtime_error(where + ": unreadable: " + e.what());
   }
   if (!image) throw std::runtime_error(where + ": expected sensor_msgs/Image");
-  const CameraIntrinsics& c = info_.camera;
-  if (image->encoding != "mono16" && image->encoding != "16UC1") {
+  if (image->encoding != "mono16" && image->encoding != "16UC1") {  // Z16 only, as recorded
     throw std::runtime_error(where + ": encoding '" + image->encoding.substr(0, 32) +
                              "', expected mono16 or 16UC1 (16-bit depth)");
   }
-  if (image->width != static_cast<uint32_t>(c.width) ||
-      image->height != static_cast<uint32_t>(c.height)) {
-    throw std::runtime_error(where + ": " + std::to_string(image->width) + " x " +
-                             std::to_string(image->height) + ", camera_info says " +
-                             std::to_string(c.width) + " x " + std::to_string(c.height));
-  }
-  const std::size_t w = image->width, h = image->height, step = image->step;
-  if (step < 2 * w || image->data.size() != step * h) {
-    throw std::runtime_error(where + ": " + std::to_string(image->data.size()) +
-                             " bytes do not fill " + std::to_string(h) + " rows of step " +
-                             std::to_string(step));
-  }
-  PointTable t;
-  t.width = static_cast<uint32_t>(w);
-  t.height = static_cast<uint32_t>(h);
-  t.xyz.resize(w * h);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const bool big = image->is_bigendian != 0;
-  for (std::size_t y = 0; y < h; ++y) {
-    const uint8_t* row = image->data.data() + y * step;
-    for (std::size_t x = 0; x < w; ++x) {
-      const uint8_t lo = row[2 * x + (big ? 1 : 0)], hi = row[2 * x + (big ? 0 : 1)];
-      const uint16_t raw = static_cast<uint16_t>(lo | (hi << 8));
-      Eigen::Vector3f& p = t.xyz[y * w + x];
-      if (raw == 0) {  // librealsense: 0 = no depth
-        p.setConstant(nan);
-        continue;
-      }
-      // Pinhole deprojection into the optical frame (x right, y down, z forward).
-      const double z = raw * units_m_;
-      p = Eigen::Vector3d((static_cast<double>(x) - c.cx) * z / c.fx,
-                          (static_cast<double>(y) - c.cy) * z / c.fy, z)
-              .cast<float>();
-    }
-  }
-  return t;
+  DepthImageView view;
+  view.data = image->data.data();
+  view.bytes = image->data.size();
+  view.width = image->width;
+  view.height = image->height;
+  view.step = image->step;
+  view.big_endian = image->is_bigendian != 0;
+  view.encoding = image->encoding;
+  return deproject_depth(view, info_.camera, units_m_, where);
 }
 
 }  // namespace

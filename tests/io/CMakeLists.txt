@@ -25,3 +25,11 @@ if(TARGET bathbench_realsense_bag AND TARGET bathbench)
                       nlohmann_json::nlohmann_json)
   add_dependencies(test_io_realsense_bag bathbench)
 endif()
+
+# ROS 2 bag import (issue 18): rosbag2 sqlite3 storage written by the test with its own CDR encoder.
+if(TARGET bathbench_ros2_bag AND TARGET bathbench)
+  find_package(SQLite3 REQUIRED)
+  bathbench_test(test_io_ros2_bag SOURCES test_ros2_bag.cpp
+                 LIBS bathbench_ros2_bag bathbench_sequence SQLite::SQLite3)
+  add_dependencies(test_io_ros2_bag bathbench)
+endif()
