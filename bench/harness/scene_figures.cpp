@@ -1,5 +1,7 @@
 #include "bench/harness/scene_figures.hpp"
 
+#include "reports/html/viewer.hpp"
+
 namespace bathbench::harness {
 namespace {
 
@@ -45,6 +47,20 @@ std::vector<report::FigureInfo> write_scene_figures(const std::string& out_dir, 
                                 to_chair(run.frames.front().path_camera, T_chair_camera),
                                 to_chair(run.frames.back().path_camera, T_chair_camera),
                                 render::View::back_and_side, last, chair));
+
+  // The 3D view of the same: the last visited frame's back with both paths.
+  report::ViewerScene v;
+  v.title = "Bathing path: " + label.posture + " · " + label.subject + " · " + label.backend;
+  v.caption = "Grey: the back recognised on frame " + std::to_string(run.frames.back().index) +
+              ". Black: the preset path (frame " + std::to_string(run.frames.front().index) +
+              "). Red: the dynamic path on that last frame. Chair frame.";
+  v.frame = render::DataFrame::chair;
+  v.clouds.push_back({"back (last frame)", {150, 150, 150}, s.back_last});
+  v.lines.push_back(
+      {"preset path", {0, 0, 0}, to_chair(run.frames.front().path_camera, T_chair_camera)});
+  v.lines.push_back(
+      {"dynamic path", {220, 30, 30}, to_chair(run.frames.back().path_camera, T_chair_camera)});
+  report::write_viewer_scene(report::viewer_path(out_dir, "path", label), v);
   return written;
 }
 

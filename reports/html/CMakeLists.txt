@@ -17,11 +17,14 @@ add_library(bathbench_report
   ${CMAKE_CURRENT_LIST_DIR}/perturbation_charts.cpp
   ${CMAKE_CURRENT_LIST_DIR}/record_fields.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fronts.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/fronts_charts.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/fronts_charts.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/viewer.cpp)
 target_include_directories(bathbench_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bathbench_report
   PUBLIC bathbench_render nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE bathbench_io bathbench_warnings)
+# The viewer's default three.js: reports/viewer/node_modules/three after `npm ci` there.
+target_compile_definitions(bathbench_report PRIVATE BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(report_demo ${CMAKE_CURRENT_LIST_DIR}/demo_main.cpp)
 target_link_libraries(report_demo PRIVATE bathbench_report bathbench_warnings)

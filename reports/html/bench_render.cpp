@@ -32,9 +32,9 @@ Eigen::Isometry3d motion() {
 
 bathbench::render::Scene pair_scene(int n, float size = 2.0f) {
   bathbench::render::Scene s;
-  s.layers.push_back({sheet(n, 1), {30, 60, 230}, {}, size, false});
-  s.layers.push_back({sheet(n, 2), {220, 30, 30}, {}, size, false});
-  s.layers.push_back({sheet(n, 3), {0, 170, 0}, {}, size, false});
+  s.layers.push_back({sheet(n, 1), {30, 60, 230}, {}, size, false, {}, 0.0f, true});
+  s.layers.push_back({sheet(n, 2), {220, 30, 30}, {}, size, false, {}, 0.0f, true});
+  s.layers.push_back({sheet(n, 3), {0, 170, 0}, {}, size, false, {}, 0.0f, true});
   return s;
 }
 

@@ -7,10 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "datasets/io/atomic_file.hpp"
 #include "reports/render/colormap.hpp"
+#include "reports/render/point_grid.hpp"
 #include "reports/render/renderer.hpp"
+#include "reports/render/scale_bar.hpp"
 
 namespace bathbench::report {
 namespace {
@@ -56,11 +59,10 @@ render::RenderOptions options_for(View view, const FigureStyle& style, bool scal
   o.view = view;
   o.frame = style.frame;
   const bool two = view == View::back_and_side;
-  // Default heights: three two-view or error-map figures fit across a 1400 px page.
-  o.height_px = style.height_px > 0 ? style.height_px : (two ? 280 : scale_bar ? 340 : 400);
-  const int content = two ? o.height_px * 3 / 2 : o.height_px;
-  o.width_px = style.width_px > 0 ? style.width_px
-                                  : content + (scale_bar ? o.scale_bar_width_px * 2 + 12 : 0);
+  // Default sizes: at least 800 px of content across, so a back's shape reads on a page.
+  o.height_px = style.height_px > 0 ? style.height_px : (two ? 540 : 640);
+  const int content = two ? o.height_px * 3 / 2 : std::max(800, o.height_px);
+  o.width_px = style.width_px > 0 ? style.width_px : content + (scale_bar ? 110 : 0);
   return o;
 }
 
@@ -75,8 +77,56 @@ std::vector<T> thin(const std::vector<T>& v, int max_points) {
   return out;
 }
 
+// Shaded: discs of 0.9 × the sample spacing (a regular grid's gaps close at 1/sqrt(2); random
+// samples need a little more), normals by PCA over 3 spacings.
+void shade(PointLayer& l, const FigureStyle& style) {
+  if (!style.shaded || l.points.size() < 3) return;
+  const float spacing = render::median_spacing(l.points);
+  if (!(spacing > 0.0f)) return;
+  l.normals = render::estimate_normals(l.points, 3.0f * spacing);
+  l.disc_radius_m = 0.9f * spacing;
+}
+
 PointLayer layer(const Points& p, Rgb c, const FigureStyle& style) {
-  return {thin(p, style.max_points_per_layer), c, {}, style.point_size_px, false};
+  PointLayer l{
+      thin(p, style.max_points_per_layer), c, {}, style.point_size_px, false, {}, 0.0f, true};
+  shade(l, style);
+  return l;
+}
+
+PointLayer colored_layer(const Points& p, const std::vector<Rgb>& colors,
+                         const FigureStyle& style) {
+  PointLayer l{thin(p, style.max_points_per_layer),
+               {},
+               thin(colors, style.max_points_per_layer),
+               style.point_size_px,
+               false,
+               {},
+               0.0f,
+               false};  // the colours are values: flat, so they match the bar
+  shade(l, style);
+  return l;
+}
+
+// The colour bar of an error scale 0..top mm (nice ticks); open at the top when values exceed it.
+render::ScaleBar error_bar(float lo, float hi, bool open_top) {
+  render::ScaleBar bar;
+  bar.colors = render::viridis_ramp(128);
+  bar.min_value = lo;
+  bar.max_value = hi;
+  bar.ticks = render::nice_ticks(hi);
+  bar.unit = "mm";
+  bar.open_top = open_top;
+  return bar;
+}
+
+ErrorRange resolved(const ErrorRange& r, const std::vector<float>& values) {
+  if (r.max_mm > r.min_mm) return r;
+  return {0.0f, error_scale_top_mm(values)};
+}
+
+bool any_above(const std::vector<float>& v, float hi) {
+  return std::any_of(v.begin(), v.end(), [hi](float e) { return e > hi; });
 }
 
 Points transformed(const Points& p, const Eigen::Isometry3d& T) {
@@ -88,26 +138,35 @@ Points transformed(const Points& p, const Eigen::Isometry3d& T) {
 }
 
 // Writes the PNG and its sidecar; makes the folder if needed.
-FigureInfo finish(const std::string& png_path, const Scene& scene, const render::RenderOptions& o,
-                  FigureInfo info, const FigureLabel& label, nlohmann::json extra) {
+FigureInfo finish_image(const std::string& png_path, const render::Image& image, View view,
+                        FigureInfo info, const FigureLabel& label, nlohmann::json extra) {
   const std::filesystem::path p(png_path);
   if (p.extension() != ".png") {
     throw std::invalid_argument("figure: path must end in .png, got '" + png_path + "'");
   }
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  render::render_to_png(png_path, scene, o);
+  render::write_png(png_path, image);
   info.png_path = png_path;
-  nlohmann::json j = {{"format", "bathbench.figure/1"},    {"kind", info.kind},
-                      {"file", p.filename().string()},     {"title", info.title},
-                      {"caption", info.caption},           {"posture", label.posture},
-                      {"subject", label.subject},          {"backend", label.backend},
-                      {"view", render::to_string(o.view)}, {"width_px", o.width_px},
-                      {"height_px", o.height_px}};
+  nlohmann::json j = {{"format", "bathbench.figure/1"},  {"kind", info.kind},
+                      {"file", p.filename().string()},   {"title", info.title},
+                      {"caption", info.caption},         {"posture", label.posture},
+                      {"subject", label.subject},        {"backend", label.backend},
+                      {"view", render::to_string(view)}, {"width_px", image.width},
+                      {"height_px", image.height}};
   if (!extra.is_null()) j["data"] = std::move(extra);
   std::filesystem::path side = p;
   side.replace_extension(".json");
   write_file_atomically(side.string(), j.dump(2) + "\n");
   return info;
+}
+
+FigureInfo finish(const std::string& png_path, const Scene& scene, const render::RenderOptions& o,
+                  FigureInfo info, const FigureLabel& label, nlohmann::json extra) {
+  if (std::filesystem::path(png_path).extension() != ".png") {
+    throw std::invalid_argument("figure: path must end in .png, got '" + png_path + "'");
+  }
+  return finish_image(png_path, render::render(scene, o), o.view, std::move(info), label,
+                      std::move(extra));
 }
 
 std::string with_note(std::string caption, const FigureLabel& label) {
@@ -140,35 +199,97 @@ std::string figure_path(const std::string& out_dir, const std::string& kind,
   return (std::filesystem::path(out_dir) / "images" / (name + ".png")).string();
 }
 
+std::vector<float> alignment_residuals_mm(const Points& source, const Points& target,
+                                          const Eigen::Isometry3d& T_target_source) {
+  std::vector<float> d = render::nearest_distances(transformed(source, T_target_source), target,
+                                                   kResidualCapMm / 1e3f);
+  for (float& v : d) v *= 1000.0f;
+  return d;
+}
+
+float error_scale_top_mm(const std::vector<float>& values_mm) {
+  std::vector<float> v;
+  for (float e : values_mm) {
+    if (std::isfinite(e)) v.push_back(e);
+  }
+  if (v.empty()) return render::nice_max(0.0f);
+  const std::size_t k =
+      static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size()))) - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return render::nice_max(v[k]);
+}
+
 FigureInfo write_pair_figure(const std::string& png_path, const Points& source,
                              const Points& target, const Eigen::Isometry3d& T_target_source,
-                             View view, const FigureLabel& label, const FigureStyle& style) {
-  Scene scene;
-  // The depth test decides what is in front; on exact ties the earlier layer wins, so a perfect
-  // alignment shows blue where the target is.
-  scene.layers.push_back(layer(transformed(source, T_target_source), kBlue, style));
-  scene.layers.push_back(layer(target, kRed, style));
-  scene.layers.push_back(layer(source, kGreen, style));
+                             View view, const FigureLabel& label, const FigureStyle& style,
+                             const ErrorRange& residual_range) {
+  const Points aligned = transformed(source, T_target_source);
+  const std::vector<float> residual = alignment_residuals_mm(source, target, T_target_source);
+  const ErrorRange r = resolved(residual_range, residual);
+  // All panels framed on both clouds, so positions compare across them.
+  Points both = aligned;
+  both.insert(both.end(), target.begin(), target.end());
+  render::RenderOptions o = options_for(View::back, style, false);
+  const int h = style.height_px > 0 ? style.height_px : 480;
+  o.height_px = h;
+  o.width_px = h * 3 / 4;
+  o.frame_on = both;
+  Scene t, a, c;
+  t.layers.push_back(layer(target, kRed, style));
+  a.layers.push_back(layer(aligned, kBlue, style));
+  c.layers.push_back(colored_layer(aligned, render::colorize(residual, r.min_mm, r.max_mm), style));
+  c.has_scale_bar = true;
+  c.scale_bar = error_bar(r.min_mm, r.max_mm, any_above(residual, r.max_mm));
+  render::RenderOptions oc = o;
+  oc.view = view;
+  oc.width_px = (view == View::back_and_side ? h * 9 / 8 : h * 3 / 4) +
+                render::scale_bar_strip_width(c.scale_bar, oc.scale_bar_width_px);
+  const render::Image rule = render::solid(1, h, Rgb{200, 200, 200});
+  const render::Image image = render::hstack(
+      {render::render(t, o), rule, render::render(a, o), rule, render::render(c, oc)},
+      o.background);
+  double sum2 = 0.0;
+  for (float e : residual) sum2 += static_cast<double>(e) * e;
+  const double rms =
+      residual.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(residual.size()));
   FigureInfo info;
   info.kind = "pair";
   info.title = "Alignment: " + who(label);
   info.caption = with_note(
-      "Green: source back before motion. Red: target back after motion. Blue: the source moved "
-      "by the estimated T_target_source; where the alignment is good the blue covers the red. " +
-          view_words(view),
+      "Left: the target back (after motion), red. Middle: the source back moved by the estimated "
+      "T_target_source, blue; the same scale and framing, so the two should look alike. Right: "
+      "that aligned source coloured by each point's distance to the nearest target point, " +
+          mm(r.min_mm) + " mm (dark blue) to " + mm(r.max_mm) +
+          " mm (yellow, also for more); RMS " + mm(rms) + " mm. Left and middle: back view. " +
+          (view == View::back_and_side ? "Right: back view, then side view from the person's right."
+                                       : view_words(view)),
       label);
-  return finish(png_path, scene, options_for(view, style, false), info, label,
-                {{"n_source", source.size()}, {"n_target", target.size()}});
+  return finish_image(png_path, image, view, info, label,
+                      {{"n_source", source.size()},
+                       {"n_target", target.size()},
+                       {"residual_min_mm", r.min_mm},
+                       {"residual_max_mm", r.max_mm},
+                       {"residual_rms_mm", rms}});
 }
 
 FigureInfo write_back_figure(const std::string& png_path, const Points& body, const Points& back,
                              View view, const FigureLabel& label, const FigureStyle& style,
                              bool ground_truth) {
   Scene scene;
-  // The back is usually a subset of the body at the same coordinates: drawn first, it wins the
-  // depth ties (GL_LESS), so it shows blue.
+  // The back is usually a subset of the body at the same coordinates: the body's copies of back
+  // points are left out, so that two discs at one place (tilted by their own normals) do not
+  // cut through each other.
+  std::unordered_set<std::string> on_back;
+  const auto bits = [](const Eigen::Vector3f& p) {
+    return std::string(reinterpret_cast<const char*>(p.data()), sizeof(float) * 3);
+  };
+  for (const auto& p : back) on_back.insert(bits(p));
+  Points rest;
+  for (const auto& p : body) {
+    if (!on_back.count(bits(p))) rest.push_back(p);
+  }
   scene.layers.push_back(layer(back, kBlue, style));
-  scene.layers.push_back(layer(body, kBlack, style));
+  scene.layers.push_back(layer(rest, kBlack, style));
   FigureInfo info;
   info.kind = "back";
   info.title = (ground_truth ? "Back (ground truth): " : "Back recognition: ") + who(label);
@@ -254,7 +375,7 @@ FigureInfo write_regions_figure(const std::string& png_path, const RegionFigureI
   scene.lines.push_back({r.spine_line, kBlack, 3.0f, true});
   scene.lines.push_back({r.waist_line, kWaist, 3.0f, true});
   // Key points as big black squares that nothing hides.
-  scene.layers.push_back({r.key_points, kBlack, {}, 4.0f * s + 3.0f, true});
+  scene.layers.push_back({r.key_points, kBlack, {}, 4.0f * s + 3.0f, true, {}, 0.0f, true});
   FigureInfo info;
   info.kind = "regions";
   info.title = "Back regions: " + who(label);
@@ -322,11 +443,8 @@ FigureInfo write_error_figure(const std::string& png_path, const Points& points,
     throw std::invalid_argument("write_error_figure: " + std::to_string(errors_mm.size()) +
                                 " errors for " + std::to_string(points.size()) + " points");
   }
-  float lo = range.min_mm, hi = range.max_mm;
-  if (!(hi > lo)) {
-    lo = errors_mm.empty() ? 0.0f : *std::min_element(errors_mm.begin(), errors_mm.end());
-    hi = errors_mm.empty() ? 0.0f : *std::max_element(errors_mm.begin(), errors_mm.end());
-  }
+  const ErrorRange r = resolved(range, errors_mm);
+  const float lo = r.min_mm, hi = r.max_mm;
   double sum = 0.0, sum2 = 0.0;
   for (float e : errors_mm) {
     sum += e;
@@ -334,21 +452,18 @@ FigureInfo write_error_figure(const std::string& png_path, const Points& points,
   }
   const double n = static_cast<double>(std::max<std::size_t>(errors_mm.size(), 1));
   Scene scene;
-  scene.layers.push_back({thin(points, style.max_points_per_layer),
-                          {},
-                          thin(render::colorize(errors_mm, lo, hi), style.max_points_per_layer),
-                          style.point_size_px,
-                          false});
+  scene.layers.push_back(colored_layer(points, render::colorize(errors_mm, lo, hi), style));
   scene.has_scale_bar = true;
-  scene.scale_bar.colors = render::viridis_ramp(128);
+  scene.scale_bar = error_bar(lo, hi, any_above(errors_mm, hi));
   FigureInfo info;
   info.kind = "error";
   info.title = "Per-point error: " + who(label);
-  info.caption = with_note("Colour: the error of each back point, from " + mm(lo) +
-                               " mm (dark blue, bottom of the bar) to " + mm(hi) +
-                               " mm (yellow, top of the bar); mean " + mm(sum / n) + " mm, RMSE " +
-                               mm(std::sqrt(sum2 / n)) + " mm. " + view_words(view),
-                           label);
+  info.caption =
+      with_note("Colour: the error of each back point, from " + mm(lo) +
+                    " mm (dark blue, bottom of the bar) to " + mm(hi) +
+                    " mm (yellow, top of the bar, also for larger errors); mean " + mm(sum / n) +
+                    " mm, RMSE " + mm(std::sqrt(sum2 / n)) + " mm. " + view_words(view),
+                label);
   return finish(png_path, scene, options_for(view, style, true), info, label,
                 {{"min_mm", lo},
                  {"max_mm", hi},

@@ -26,9 +26,18 @@ struct FigureLabel {
 struct FigureStyle {
   render::DataFrame frame = render::DataFrame::camera;  ///< frame of every point passed in
   int width_px = 0;   ///< [px] 0: from the height (1.5 × for two views) plus the scale bar
-  int height_px = 0;  ///< [px] 0: 280 for two views (three fit a row), 400 for one
-  float point_size_px = 2.0f;        ///< [px]
+  int height_px = 0;  ///< [px] 0: 540 for two views, 640 for one (>= 800 px wide either way)
+  float point_size_px = 2.0f;        ///< [px] flat points (shaded = false) and markers
   int max_points_per_layer = 30000;  ///< more are thinned to every k-th point (0: draw all)
+  /// Clouds as lit discs (PCA normals, radius 0.9 × the sample spacing; value colours unlit)
+  /// instead of flat squares.
+  bool shaded = true;
+};
+
+/// Per-point error colours: [min_mm, max_mm]; larger values get the top colour. max <= min:
+/// chosen from the figure's own values (0 to the 95th percentile, rounded up to a nice step).
+struct ErrorRange {
+  float min_mm = 0.0f, max_mm = 0.0f;
 };
 
 /// What was written, as the sidecar holds it.
@@ -44,12 +53,26 @@ struct FigureInfo {
 std::string figure_path(const std::string& out_dir, const std::string& kind,
                         const FigureLabel& label);
 
-/// Figure 10 analogue: source before motion green, target after motion red, source moved by
-/// T_target_source blue. A good alignment hides the red under the blue.
+/// Figure 10 analogue, as panels that do not overlap, all framed alike: the target (after motion)
+/// red, the source moved by T_target_source blue, and that aligned source coloured by each
+/// point's distance to the nearest target point (residual_range, default as ErrorRange says)
+/// with a colour bar in mm. The two first panels use the back view; the residual panel `view`
+/// (back_and_side: back and side).
 FigureInfo write_pair_figure(const std::string& png_path, const Points& source,
                              const Points& target, const Eigen::Isometry3d& T_target_source,
                              render::View view = render::View::back_and_side,
-                             const FigureLabel& label = {}, const FigureStyle& style = {});
+                             const FigureLabel& label = {}, const FigureStyle& style = {},
+                             const ErrorRange& residual_range = {});
+
+/// Distance from every point of the source moved by T to the nearest target point [mm], capped
+/// at kResidualCapMm (a failed alignment must not cost a full search).
+constexpr float kResidualCapMm = 50.0f;
+std::vector<float> alignment_residuals_mm(const Points& source, const Points& target,
+                                          const Eigen::Isometry3d& T_target_source);
+
+/// The automatic top of an error scale: the 95th percentile (nearest rank) of the values, rounded
+/// up to a nice step (1, 2, 2.5, 5 × 10^k); at least 0.01.
+float error_scale_top_mm(const std::vector<float>& values_mm);
 
 /// Figure 9 analogue: the preprocessed body black, the recognised back blue. With
 /// `ground_truth`, the caption says the blue is the generator's back label instead.
@@ -92,11 +115,8 @@ FigureInfo write_true_path_figure(const std::string& png_path, const Points& bac
                                   render::View view = render::View::back_and_side,
                                   const FigureLabel& label = {}, const FigureStyle& style = {});
 
-/// Per-point error on the back, viridis from min (dark blue) to max (yellow), with a scale bar.
-/// The range is the errors' own min..max unless both limits are given (max > min).
-struct ErrorRange {
-  float min_mm = 0.0f, max_mm = 0.0f;
-};
+/// Per-point error on the back, viridis from the range's min (dark blue) to its max (yellow,
+/// also for larger errors), with a colour bar labelled in mm.
 FigureInfo write_error_figure(const std::string& png_path, const Points& points,
                               const std::vector<float>& errors_mm,
                               render::View view = render::View::back, const FigureLabel& label = {},

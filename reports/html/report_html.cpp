@@ -16,6 +16,7 @@
 #include "reports/html/record_fields.hpp"
 #include "reports/html/session_charts.hpp"
 #include "reports/html/svg_chart.hpp"
+#include "reports/html/viewer.hpp"
 
 namespace bathbench::report {
 namespace {
@@ -322,9 +323,9 @@ std::string figures_section(const std::vector<Figure>& figures, const ReportOpti
       const std::string src = o.inline_images
                                   ? "data:image/png;base64," + base64(read_file(f->png.string()))
                                   : "images/" + f->png.filename().string();
-      // Shown at the PNG's own size (points stay crisp), scaled down only past 640 px.
+      // Shown at the PNG's own size (discs stay crisp), scaled down only past 1360 px.
       const int w = f->info.value("width_px", 400);
-      s << "<figure style=\"width:" << std::min(640, w) << "px\"><img src=\"" << src << "\" alt=\""
+      s << "<figure style=\"width:" << std::min(1360, w) << "px\"><img src=\"" << src << "\" alt=\""
         << escape_html(f->info.value("title", "")) << "\"";
       if (f->info.contains("width_px")) {
         s << " width=\"" << f->info.at("width_px").get<int>() << "\" height=\""
@@ -437,7 +438,9 @@ std::string report_html(const std::string& out_dir, const json& results,
   const std::string perturbation = perturbation_charts_section(results);
   const std::string fronts = fronts_charts_section(results);
   const std::string sessions = session_charts_section(results);
-  s << "<nav><a href=\"#tables\">Tables</a><a href=\"#charts\">Charts</a>"
+  const std::string viewer = viewer_section(out_dir, options.three_dir);
+  s << "<nav>" << (viewer.empty() ? "" : "<a href=\"#viewer\">3D view</a>")
+    << "<a href=\"#tables\">Tables</a><a href=\"#charts\">Charts</a>"
     << (distributions.empty() ? "" : "<a href=\"#distributions\">Distributions</a>")
     << (fronts.empty() ? "" : "<a href=\"#fronts\">Fronts</a>")
     << (perturbation.empty() ? "" : "<a href=\"#perturbation\">Perturbation</a>")
@@ -448,9 +451,10 @@ std::string report_html(const std::string& out_dir, const json& results,
     s << "<p><strong>Note:</strong> the paper never defines its 3Dcs-ICP; bathbench reads it as "
          "3D Shape Context (3DSC) descriptors + SAC-IA + ICP.</p>\n";
   }
-  s << tables_section(out_dir, g) << charts_section(g) << fronts << distributions << perturbation
-    << sessions << figures_section(find_figures(out_dir, g), options) << failures_section(results)
-    << meta_section(results) << "</body>\n</html>\n";
+  // The 3D view first: what a reader opens the page to look at (and the screenshot test's view).
+  s << viewer << tables_section(out_dir, g) << charts_section(g) << fronts << distributions
+    << perturbation << sessions << figures_section(find_figures(out_dir, g), options)
+    << failures_section(results) << meta_section(results) << "</body>\n</html>\n";
   return s.str();
 }
 

@@ -18,6 +18,7 @@ struct ReportOptions {
   std::string title = "bathbench report";
   bool inline_images = true;       ///< false: <img src="images/…"> next to the page instead
   std::vector<std::string> notes;  ///< shown under Figures (e.g. figures that could not be drawn)
+  std::string three_dir;  ///< the three.js package for the 3D view; "" = three_dir_or_default()
 };
 
 /// `results` is results.json (bathbench.results/1: `meta`, `runs`). Writes DIR/report.html

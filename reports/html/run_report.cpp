@@ -5,6 +5,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "reports/html/viewer.hpp"
+
 namespace bathbench::report {
 namespace {
 
@@ -37,6 +39,35 @@ const json* representative(std::vector<const json*> runs) {
     return a->value("runtime_s", 0.0) < b->value("runtime_s", 0.0);
   });
   return runs[(runs.size() - 1) / 2];
+}
+
+struct PairToDraw {
+  FigureLabel label;
+  Points source, target;
+  Eigen::Isometry3d T;
+};
+
+// The 3D view of one posture and subject: the target and each variant's aligned source.
+void write_pair_viewer(const std::string& out_dir, const std::vector<PairToDraw>& pairs,
+                       render::DataFrame frame) {
+  // Okabe–Ito colours after the figures' blue, distinct from the target's red.
+  static const render::Rgb kColors[] = {{30, 60, 230},   {230, 159, 0},  {0, 158, 115},
+                                        {204, 121, 167}, {86, 180, 233}, {0, 0, 0}};
+  ViewerScene v;
+  const FigureLabel& l = pairs.front().label;
+  v.title = "Alignment: " + l.posture + " · " + l.subject;
+  v.caption =
+      "Red: the target back (after motion). Other colours: the source back moved by each "
+      "backend's estimate (the repeat with the median running time). Points thinned to "
+      "at most " +
+      std::to_string(kViewerMaxPoints) + " per layer.";
+  v.frame = frame;
+  v.clouds.push_back({"target", {220, 30, 30}, pairs.front().target});
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    v.clouds.push_back({"aligned source: " + pairs[k].label.backend, kColors[k % 6],
+                        moved(pairs[k].source, pairs[k].T)});
+  }
+  write_viewer_scene(viewer_path(out_dir, "pair", {l.posture, l.subject, "", ""}), v);
 }
 
 }  // namespace
@@ -84,6 +115,7 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
       std::vector<float> err_mm;
     };
     std::vector<Drawn> maps;
+    std::vector<PairToDraw> pairs;
     FigureStyle style;
     bool body_drawn = false;
     for (const auto& v : variants[ps]) {
@@ -119,9 +151,7 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
       const FigureLabel label{
           ps.first, ps.second, v,
           "Repeat " + r->value("repeat", json(0)).dump() + " (median running time of the cell)."};
-      written.push_back(write_pair_figure(figure_path(out_dir, "pair", label), moved(f->source, C),
-                                          moved(f->target, C), T, render::View::back_and_side,
-                                          label, style));
+      pairs.push_back({label, moved(f->source, C), moved(f->target, C), T});
       if (!f->truth_source.empty() && f->truth_source.size() == f->truth_target.size()) {
         Drawn d{label, moved(f->truth_target, C), {}};
         const Points s = moved(f->truth_source, C);
@@ -132,16 +162,31 @@ std::vector<FigureInfo> write_run_report(const std::string& out_dir, const json&
         maps.push_back(std::move(d));
       }
     }
-    // One colour range for every variant of this posture and subject: 0 to the largest error.
-    float hi = 0.0f;
-    for (const auto& d : maps) {
-      for (float e : d.err_mm) hi = std::max(hi, e);
+    // One colour range for every variant of this posture and subject, so colours compare: 0 to
+    // the largest of the backends' 95th percentiles, rounded up to a nice step (a robust top: a
+    // few far points do not wash out the rest; larger values show as the top colour).
+    constexpr const char* kShared =
+        " The colour range is shared by the backends of this posture and subject: 0 to the "
+        "largest of their 95th percentiles, rounded up.";
+    float residual_hi = 0.0f;
+    for (const auto& p : pairs) {
+      residual_hi = std::max(residual_hi,
+                             error_scale_top_mm(alignment_residuals_mm(p.source, p.target, p.T)));
     }
+    if (!pairs.empty()) write_pair_viewer(out_dir, pairs, style.frame);
+    for (auto& p : pairs) {
+      p.label.note += kShared;
+      written.push_back(write_pair_figure(figure_path(out_dir, "pair", p.label), p.source, p.target,
+                                          p.T, render::View::back_and_side, p.label, style,
+                                          ErrorRange{0.0f, residual_hi}));
+    }
+    float hi = 0.0f;
+    for (const auto& d : maps) hi = std::max(hi, error_scale_top_mm(d.err_mm));
     for (auto& d : maps) {
-      d.label.note += " The colour range is shared by the backends of this posture and subject.";
+      d.label.note += kShared;
       written.push_back(write_error_figure(figure_path(out_dir, "error", d.label), d.at, d.err_mm,
                                            render::View::back, d.label, style,
-                                           ErrorRange{0.0f, std::max(hi, 1e-3f)}));
+                                           ErrorRange{0.0f, hi}));
     }
   }
   ReportOptions o = options;

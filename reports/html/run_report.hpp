@@ -37,8 +37,10 @@ struct PairFrames {
 using PairFramesFn = std::function<std::optional<PairFrames>(const nlohmann::json& record)>;
 
 /// For every pair-protocol posture × subject × variant with status ok, the repeat with the median
-/// runtime gets a Figure 10 analogue (back and side view) and, with ground truth, an error map
-/// whose range is shared by the variants of that posture and subject (so colours compare).
+/// runtime gets a Figure 10 analogue (target, aligned source, aligned source by residual) and,
+/// with ground truth, an error map. The residual and the error colour ranges are each shared by
+/// the variants of that posture and subject (so colours compare): 0 to the largest of the
+/// variants' 95th percentiles, rounded up to a nice step (error_scale_top_mm()).
 /// Then write_report_html(). An exception from `frames` skips that sequence's figures and is
 /// named on the page; exceptions from drawing or writing propagate. Returns the figures written.
 std::vector<FigureInfo> write_run_report(const std::string& out_dir, const nlohmann::json& results,

@@ -3,7 +3,10 @@ add_library(bathbench_render
   camera.cpp
   colormap.cpp
   image.cpp
-  renderer.cpp)
+  point_grid.cpp
+  renderer.cpp
+  scale_bar.cpp
+  text.cpp)
 target_include_directories(bathbench_render PUBLIC ${PROJECT_SOURCE_DIR})
 # OSMesa carries the GL entry points itself; never put libGL before it (garbage images, silently).
 target_link_libraries(bathbench_render

@@ -4,9 +4,42 @@
 
 #include "datasets/io/atomic_file.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace bathbench::render {
+
+Image solid(int width, int height, Rgb color) {
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.rgb.resize(static_cast<std::size_t>(width) * height * 3);
+  for (std::size_t k = 0; k < img.rgb.size(); k += 3) {
+    img.rgb[k] = color.r;
+    img.rgb[k + 1] = color.g;
+    img.rgb[k + 2] = color.b;
+  }
+  return img;
+}
+
+Image hstack(const std::vector<Image>& images, Rgb background) {
+  int w = 0, h = 0;
+  for (const Image& i : images) {
+    w += i.width;
+    h = std::max(h, i.height);
+  }
+  Image out = solid(w, h, background);
+  int x0 = 0;
+  for (const Image& i : images) {
+    for (int y = 0; y < i.height; ++y) {
+      std::copy_n(i.rgb.data() + static_cast<std::size_t>(y) * i.width * 3, i.width * 3,
+                  out.rgb.data() + (static_cast<std::size_t>(y) * w + x0) * 3);
+    }
+    x0 += i.width;
+  }
+  return out;
+}
+
 std::string encode_png(const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3) {

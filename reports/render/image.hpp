@@ -19,6 +19,11 @@ struct Image {
   }
 };
 
+/// The images side by side, top-aligned, on `background` where one is shorter than the others.
+Image hstack(const std::vector<Image>& images, Rgb background);
+/// A vertical rule `width` x `height` px, e.g. between panels.
+Image solid(int width, int height, Rgb color);
+
 std::string encode_png(const Image& image);
 Image decode_png(const std::string& bytes);  ///< 8-bit RGB/RGBA only; throws std::runtime_error
 void write_png(const std::string& path, const Image& image);  ///< atomically

@@ -13,6 +13,8 @@
 #include "reports/html/report_html.hpp"
 #include "reports/html/run_report.hpp"
 #include "reports/html/svg_chart.hpp"
+#include "reports/html/viewer.hpp"
+#include "reports/render/colormap.hpp"
 #include "reports/render/image.hpp"
 
 namespace bathbench::report {
@@ -58,31 +60,32 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-struct Counts {
-  std::size_t green = 0, red = 0, blue = 0, white = 0, other = 0;
+// Lit discs are shades of their colour: "reddish" and "bluish" rather than one RGB value.
+bool reddish(Rgb p) {
+  return p.r > p.g + 60 && p.r > p.b + 60;
+}
+bool bluish(Rgb p) {
+  return p.b > p.r + 60 && p.b > p.g + 60;
+}
+
+struct PanelCounts {
+  std::size_t red = 0, blue = 0, low = 0, high = 0;  // low/high: viridis(0) / viridis(1)
 };
-Counts count(const render::Image& img) {
-  Counts c;
+PanelCounts count_between(const render::Image& img, int x0, int x1) {
+  PanelCounts c;
   for (int y = 0; y < img.height; ++y) {
-    for (int x = 0; x < img.width; ++x) {
+    for (int x = x0; x < x1; ++x) {
       const Rgb p = img.at(x, y);
-      if (p == Rgb{0, 170, 0}) {
-        ++c.green;
-      } else if (p == Rgb{220, 30, 30}) {
-        ++c.red;
-      } else if (p == Rgb{30, 60, 230}) {
-        ++c.blue;
-      } else if (p == Rgb{255, 255, 255}) {
-        ++c.white;
-      } else {
-        ++c.other;
-      }
+      c.red += reddish(p);
+      c.blue += bluish(p);
+      c.low += p == render::viridis(0.0f);
+      c.high += p == render::viridis(1.0f);
     }
   }
   return c;
 }
 
-TEST(PairFigure, PerfectAlignmentHidesTheTargetUnderTheBlue) {
+TEST(PairFigure, PanelsTargetAlignedAndResidualSeparateAGoodFromABadEstimate) {
   const fs::path dir = fresh_dir("pair");
   const Points source = sheet();
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -93,34 +96,50 @@ TEST(PairFigure, PerfectAlignmentHidesTheTargetUnderTheBlue) {
 
   const std::string good = (dir / "good.png").string(), bad = (dir / "bad.png").string();
   const FigureInfo info = write_pair_figure(good, source, target, T, render::View::back);
-  write_pair_figure(bad, source, target, Eigen::Isometry3d::Identity(), render::View::back);
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translate(Eigen::Vector3d(0.0, 0.0, 0.5));  // every point 45 cm or more from the target
+  write_pair_figure(bad, source, target, far, render::View::back);
   EXPECT_EQ(info.kind, "pair");
-  EXPECT_NE(info.caption.find("Green"), std::string::npos);
-  EXPECT_NE(info.caption.find("Red"), std::string::npos);
-  EXPECT_NE(info.caption.find("Blue"), std::string::npos);
+  for (const char* word : {"Left", "red", "Middle", "blue", "Right", "mm"}) {
+    EXPECT_NE(info.caption.find(word), std::string::npos) << word;
+  }
 
+  // Three 360 px panels (height 480) with 1 px rules, then the colour bar's strip.
   const render::Image g = render::decode_png(read_file(good));
-  const Counts cg = count(g);
-  EXPECT_EQ(g.width, 400);  // the default for one view
-  EXPECT_EQ(g.height, 400);
-  EXPECT_GT(cg.green, 1000u);
-  EXPECT_GT(cg.blue, 1000u);
-  EXPECT_EQ(cg.red, 0u) << "the target shows although the estimate is exact";
-  EXPECT_EQ(cg.other, 0u);
+  EXPECT_EQ(g.height, 480);
+  EXPECT_GE(g.width, 3 * 360 + 2);
+  const PanelCounts left = count_between(g, 0, 360), mid = count_between(g, 361, 721),
+                    right = count_between(g, 722, 1082);
+  EXPECT_GT(left.red, 5000u);  // the target, lit
+  EXPECT_EQ(left.blue, 0u);
+  EXPECT_GT(mid.blue, 5000u);  // the aligned source, lit
+  EXPECT_EQ(mid.red, 0u);
+  EXPECT_GT(right.low, 5000u) << "an exact estimate has zero residuals: the low colour";
+  EXPECT_EQ(right.high, 0u);
   EXPECT_EQ(g.at(0, 0), (Rgb{255, 255, 255}));
 
-  // An identity "estimate" leaves the aligned source on top of the green source, and the red
-  // target shows.
-  const Counts cb = count(render::decode_png(read_file(bad)));
-  EXPECT_GT(cb.red, 1000u);
+  // An estimate far off: residuals at the cap, the top colour.
+  const render::Image b = render::decode_png(read_file(bad));
+  const auto bad_side = nlohmann::json::parse(read_file((dir / "bad.json").string()));
+  const double top = bad_side.at("data").at("residual_max_mm").get<double>();
+  EXPECT_GE(top, kResidualCapMm);  // the cap rounded up to a nice step
+  const Rgb capped = render::viridis(static_cast<float>(kResidualCapMm / top));
+  std::size_t n_capped = 0;
+  for (int y = 0; y < b.height; ++y) {
+    for (int x = 722; x < 1082; ++x) n_capped += b.at(x, y) == capped;
+  }
+  EXPECT_GT(n_capped, 5000u);
+  EXPECT_EQ(count_between(b, 722, 1082).low, 0u);
 
-  // The sidecar names the kind and repeats the caption.
+  // The sidecar names the kind, repeats the caption and holds the residual scale.
   const auto side = nlohmann::json::parse(read_file((dir / "good.json").string()));
   EXPECT_EQ(side.at("format"), "bathbench.figure/1");
   EXPECT_EQ(side.at("kind"), "pair");
   EXPECT_EQ(side.at("caption"), info.caption);
+  EXPECT_LT(side.at("data").at("residual_rms_mm").get<double>(), 1e-3);
+  EXPECT_NEAR(bad_side.at("data").at("residual_rms_mm").get<double>(), kResidualCapMm, 1e-3);
 
-  // Same input, same bytes.
+  // Same input, same bytes (OSMesa's software rasteriser is deterministic).
   const std::string again = (dir / "again.png").string();
   write_pair_figure(again, source, target, T, render::View::back);
   EXPECT_EQ(read_file(good), read_file(again));
@@ -135,17 +154,12 @@ TEST(PairFigure, TwoViewsAndTheStandardPath) {
   write_pair_figure(path, sheet(), sheet(), Eigen::Isometry3d::Identity(),
                     render::View::back_and_side, label);
   const render::Image img = render::decode_png(read_file(path));
-  EXPECT_EQ(img.width, 420);
-  EXPECT_EQ(img.height, 280);
-  // Both panels hold content: blue in the left 60 % and in the right 40 %.
-  bool left = false, right = false;
-  for (int y = 0; y < img.height; ++y) {
-    for (int x = 0; x < img.width; ++x) {
-      if (img.at(x, y) == Rgb{30, 60, 230}) (x < 252 ? left : right) = true;
-    }
-  }
-  EXPECT_TRUE(left);
-  EXPECT_TRUE(right);
+  EXPECT_EQ(img.height, 480);
+  EXPECT_GE(img.width, 800);
+  // The residual panel (540 px from x = 722) holds both views: the low colour in its left 60 %
+  // (back) and in its right 40 % (side).
+  EXPECT_GT(count_between(img, 722, 722 + 324).low, 1000u);
+  EXPECT_GT(count_between(img, 722 + 324, 722 + 540).low, 100u);
 }
 
 TEST(ErrorFigure, RangeFromTheDataAndScaleBar) {
@@ -156,13 +170,18 @@ TEST(ErrorFigure, RangeFromTheDataAndScaleBar) {
   const std::string png = (dir / "e.png").string();
   const FigureInfo info = write_error_figure(png, p, e);
   const auto side = nlohmann::json::parse(read_file((dir / "e.json").string()));
-  EXPECT_NEAR(side.at("data").at("min_mm").get<double>(), 2.0, 1e-5);
+  // Automatic range: 0 to the 95th percentile (5.8 mm) rounded up to a nice step (1 mm) = 6.
+  EXPECT_NEAR(side.at("data").at("min_mm").get<double>(), 0.0, 1e-5);
   EXPECT_NEAR(side.at("data").at("max_mm").get<double>(), 6.0, 1e-5);
-  EXPECT_NE(info.caption.find("2.00 mm"), std::string::npos) << info.caption;
+  EXPECT_NE(info.caption.find("0.00 mm"), std::string::npos) << info.caption;
   EXPECT_NE(info.caption.find("6.00 mm"), std::string::npos) << info.caption;
   const render::Image img = render::decode_png(read_file(png));
-  EXPECT_EQ(img.height, 340);
-  EXPECT_EQ(img.width, 340 + 28 * 2 + 12);  // the bar's column beside the content
+  EXPECT_EQ(img.height, 640);
+  EXPECT_EQ(img.width, 800 + 110);  // the bar's strip beside the content
+  // A given range is kept, and errors above it take the top colour (the bar's top reads ">3").
+  write_error_figure(png, p, e, render::View::back, {}, {}, ErrorRange{0.0f, 3.0f});
+  const auto side3 = nlohmann::json::parse(read_file((dir / "e.json").string()));
+  EXPECT_NEAR(side3.at("data").at("max_mm").get<double>(), 3.0, 1e-5);
   EXPECT_THROW(write_error_figure(png, p, {1.0f}), std::invalid_argument);
   EXPECT_THROW(write_error_figure((dir / "e.jpg").string(), p, e), std::invalid_argument);
 }
@@ -236,8 +255,17 @@ TEST(RunReport, OneFigurePerCellFromTheMedianRepeatAndFramesFetchedOnce) {
   const fs::path a = dir / "images" / "pair_tilt_s1_a.png";
   ASSERT_TRUE(fs::exists(a));
   EXPECT_FALSE(fs::exists(dir / "images" / "pair_tilt_s1_b.png"));
-  // The median repeat is the exact one: no red shows.
-  EXPECT_EQ(count(render::decode_png(read_file(a.string()))).red, 0u);
+  // The median repeat is the exact one: zero residuals, the low colour in the residual panel.
+  const auto pair_side =
+      nlohmann::json::parse(read_file((dir / "images" / "pair_tilt_s1_a.json").string()));
+  EXPECT_LT(pair_side.at("data").at("residual_rms_mm").get<double>(), 1e-3);
+  // The 3D view's scene of this posture and subject: the target and a's and c's aligned source.
+  const auto scene =
+      nlohmann::json::parse(read_file((dir / "images" / "pair_tilt_s1.viewer.json").string()));
+  EXPECT_EQ(scene.at("format"), "bathbench.viewer/1");
+  ASSERT_EQ(scene.at("clouds").size(), 3u);
+  // 4800 points thinned to at most kViewerMaxPoints: every 2nd.
+  EXPECT_EQ(scene.at("clouds")[0].at("points_mm").size(), 3u * 2400u);
   // Exact estimate: every error is zero and the map says so.
   const auto side =
       nlohmann::json::parse(read_file((dir / "images" / "error_tilt_s1_a.json").string()));
@@ -347,8 +375,13 @@ TEST(Report, HoldsEveryImageAndTableAndNoNetworkReference) {
   // A harness-style table file beside the results is embedded.
   write_file_atomically((dir / "table1_runtime.md").string(),
                         "| posture | This paper's algorithm |\n|---|---|\n| tilt | 0.123 |\n");
-  write_report_html(dir.string(), results);
+  // Without three.js the page still builds, says where the 3D view would be, and has no script.
+  ReportOptions ro;
+  ro.three_dir = (dir / "no-three-here").string();
+  write_report_html(dir.string(), results, ro);
   const std::string html = read_file((dir / "report.html").string());
+  EXPECT_NE(html.find("id=\"bb-viewer-missing\""), std::string::npos);
+  EXPECT_NE(html.find("npm ci"), std::string::npos);
 
   std::size_t pngs = 0;
   for (const auto& e : fs::directory_iterator(dir / "images")) {
@@ -393,7 +426,60 @@ TEST(Report, HoldsEveryImageAndTableAndNoNetworkReference) {
   EXPECT_FALSE(std::regex_search(html, m, src)) << m.str();
 
   // Same inputs, same page.
-  EXPECT_EQ(report_html(dir.string(), results), html);
+  EXPECT_EQ(report_html(dir.string(), results, ro), html);
+}
+
+// A stand-in three.js package: the page must inline both files (module import pointed at the
+// core by the viewer script), the scene data with "<" escaped, and refuse a file that would end
+// its script element early.
+TEST(Report, ViewerInlinesThreeAndTheSceneData) {
+  const fs::path dir = fresh_dir("viewer");
+  const fs::path three = dir / "three";
+  fs::create_directories(three / "build");
+  write_file_atomically(
+      (three / "build" / "three.core.js").string(),
+      "/**\n * licence\n */\n\t// a comment line\nexport const REVISION = 'fake-core';\n");
+  write_file_atomically((three / "build" / "three.module.js").string(),
+                        "import { REVISION } from './three.core.js';\nexport { REVISION };\n");
+  ViewerScene v;
+  v.title = "a <b> scene";
+  v.clouds.push_back({"back", {220, 30, 30}, sheet()});
+  v.lines.push_back({"path", {0, 0, 0}, {{0.f, 0.f, 1.f}, {0.1f, 0.f, 1.f}}});
+  write_viewer_scene(viewer_path(dir.string(), "pair", {"tilt", "s1", "", ""}), v);
+  ReportOptions ro;
+  ro.three_dir = three.string();
+  const std::string html = report_html(dir.string(), nlohmann::json::object(), ro);
+  EXPECT_NE(html.find("<div id=\"bb-viewer\""), std::string::npos);
+  EXPECT_NE(html.find("export const REVISION = 'fake-core';"), std::string::npos);
+  EXPECT_EQ(html.find("a comment line"), std::string::npos);  // whole-line comments stripped
+  EXPECT_EQ(html.find("licence"), std::string::npos);
+  EXPECT_NE(html.find("import { REVISION } from './three.core.js';"), std::string::npos);
+  EXPECT_NE(html.find("a \\u003cb> scene"), std::string::npos);
+  EXPECT_EQ(html.find("a <b> scene"), std::string::npos);
+  EXPECT_NE(html.find("<script type=\"module\">"), std::string::npos);
+  // Points thinned to kViewerMaxPoints; 4800 points in, every 2nd kept.
+  const auto scene =
+      nlohmann::json::parse(read_file((dir / "images" / "pair_tilt_s1.viewer.json").string()));
+  EXPECT_EQ(scene.at("clouds")[0].at("points_mm").size(), 3u * 2400u);
+  EXPECT_EQ(scene.at("lines")[0].at("points_mm").size(), 6u);
+  // Nothing fetched: no src or href but data: and the page's own anchors.
+  std::smatch m;
+  EXPECT_FALSE(std::regex_search(html, m, std::regex(R"re((src|href)="(?!data:|#)[^"]*")re")))
+      << m.str();
+
+  write_file_atomically((three / "build" / "three.core.js").string(), "var s = '</script>';\n");
+  const std::string refused = report_html(dir.string(), nlohmann::json::object(), ro);
+  EXPECT_NE(refused.find("id=\"bb-viewer-missing\""), std::string::npos);
+  EXPECT_EQ(refused.find("<script"), std::string::npos);
+
+  // A scene file that is not one names itself.
+  write_file_atomically((dir / "images" / "bad.viewer.json").string(), "{\"format\": \"x\"}");
+  try {
+    report_html(dir.string(), nlohmann::json::object(), ro);
+    ADD_FAILURE() << "no error for a bad scene file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.viewer.json"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Report, LinkedImagesAndDerivedTablesWithoutTableFiles) {

@@ -5,9 +5,13 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <random>
 
 #include "reports/render/colormap.hpp"
+#include "reports/render/point_grid.hpp"
 #include "reports/render/renderer.hpp"
+#include "reports/render/scale_bar.hpp"
+#include "reports/render/text.hpp"
 
 namespace bathbench::render {
 namespace {
@@ -27,8 +31,8 @@ std::vector<Eigen::Vector3f> patch(float cx, float cy, float z) {
 
 Scene known_scene() {
   Scene s;
-  s.layers.push_back({patch(-0.3f, 0.0f, 1.0f), kRed, {}, 4.0f, false});
-  s.layers.push_back({patch(0.3f, 0.0f, 1.0f), kBlue, {}, 4.0f, false});
+  s.layers.push_back({patch(-0.3f, 0.0f, 1.0f), kRed, {}, 4.0f, false, {}, 0.0f, true});
+  s.layers.push_back({patch(0.3f, 0.0f, 1.0f), kBlue, {}, 4.0f, false, {}, 0.0f, true});
   // Camera y is down: y = +0.3 is below the clouds in the back view.
   s.lines.push_back({{{-0.4f, 0.3f, 1.0f}, {0.4f, 0.3f, 1.0f}}, kBlack, 3.0f, false});
   return s;
@@ -134,8 +138,8 @@ TEST(RenderScene, SideViewLooksFromThePersonsRight) {
   // Camera frame: a red point near the camera (z = 0.9) and a blue one far (z = 1.1). From the
   // person's right, the camera side (their back) is on the image's left.
   Scene s;
-  s.layers.push_back({{{0.f, 0.f, 0.9f}}, kRed, {}, 9.0f, false});
-  s.layers.push_back({{{0.f, 0.f, 1.1f}}, kBlue, {}, 9.0f, false});
+  s.layers.push_back({{{0.f, 0.f, 0.9f}}, kRed, {}, 9.0f, false, {}, 0.0f, true});
+  s.layers.push_back({{{0.f, 0.f, 1.1f}}, kBlue, {}, 9.0f, false, {}, 0.0f, true});
   RenderOptions o = options();
   o.view = View::side;
   const Pixel red = project({0.f, 0.f, 0.9f}, s, o);
@@ -153,7 +157,8 @@ TEST(RenderScene, ChairAndCameraFrameViewsAgree) {
   T_chair_camera.linear() = Eigen::Vector3f(1.f, -1.f, -1.f).asDiagonal();
   T_chair_camera.translation() = Eigen::Vector3f(0.05f, 0.4f, 1.2f);
   Scene cam = known_scene();
-  cam.layers.push_back({{{0.f, 0.1f, 0.8f}}, kBlack, {}, 7.0f, false});  // nearer the camera
+  cam.layers.push_back(
+      {{{0.f, 0.1f, 0.8f}}, kBlack, {}, 7.0f, false, {}, 0.0f, true});  // nearer the camera
   Scene chair = cam;
   for (auto& l : chair.layers) {
     for (auto& p : l.points) p = T_chair_camera * p;
@@ -175,9 +180,9 @@ TEST(RenderScene, ScaleBarRunsFromLowAtTheBottomToHighAtTheTop) {
   s.scale_bar.colors = viridis_ramp(64);
   const RenderOptions o = options();
   const Image img = render(s, o);
-  // The bar's column is centred scale_bar_width_px/2 + 6 + width/2 px from the content's edge.
-  const int bar_cols = o.scale_bar_width_px * 2 + 12;
-  const int x = o.width_px - bar_cols + o.scale_bar_width_px / 2 + 6 + o.scale_bar_width_px / 2;
+  // The bar sits 10 px into its strip at the right edge; x is the middle of the bar.
+  const int bar_cols = scale_bar_strip_width(s.scale_bar, o.scale_bar_width_px);
+  const int x = o.width_px - bar_cols + 10 + o.scale_bar_width_px / 2;
   // The bar spans rows 30..270 (10 %..90 % of 300), 64 steps of 3.75 px: row 268 is in the lowest
   // step, row 32 in the highest.
   EXPECT_EQ(img.at(x, 268), viridis(0.0f));
@@ -191,6 +196,89 @@ TEST(RenderScene, ScaleBarRunsFromLowAtTheBottomToHighAtTheTop) {
   }
 }
 
+TEST(RenderScene, ScaleBarTicksCarryTheirNumbersAndTheUnit) {
+  Scene s = known_scene();
+  s.has_scale_bar = true;
+  s.scale_bar = {viridis_ramp(64), 0.0f, 10.0f, {0.0f, 5.0f, 10.0f}, "mm", false};
+  const RenderOptions o = options();
+  const Image img = render(s, o);
+  const int x0 = o.width_px - scale_bar_strip_width(s.scale_bar, o.scale_bar_width_px);
+  // Black ink right of the bar at a tick's height (y = 150 for 5 of 0..10, rows 30..270) and
+  // none between ticks (y = 90); the unit above the bar.
+  const auto ink = [&](int y0, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0 + 10 + o.scale_bar_width_px + 2; x < img.width; ++x)
+        n += img.at(x, y) == kBlack;
+    }
+    return n;
+  };
+  EXPECT_GT(ink(145, 156), 10);
+  EXPECT_EQ(ink(85, 96), 0);
+  int unit = 0;
+  for (int y = 0; y < 28; ++y) {
+    for (int x = x0; x < img.width; ++x) unit += img.at(x, y) == kBlack;
+  }
+  EXPECT_GT(unit, 10);
+  // Different digits draw differently; the labels are what tick_label says.
+  Image a = solid(20, 20, kWhite), b = a;
+  draw_text(a, 2, 2, "5", 2, kBlack);
+  draw_text(b, 2, 2, "6", 2, kBlack);
+  EXPECT_NE(a.rgb, b.rgb);
+  EXPECT_EQ(tick_label(2.5f), "2.5");
+  EXPECT_EQ(tick_label(15.0f), "15");
+  EXPECT_EQ(nice_ticks(13.0f), (std::vector<float>{0.f, 5.f, 10.f, 15.f}));
+  EXPECT_FLOAT_EQ(nice_max(5.8f), 6.0f);
+}
+
+// A sheet facing the viewer as lit discs: closed (no background inside it), brighter than one
+// turned away from the light, and the same bytes twice.
+TEST(RenderScene, LitDiscsCloseTheSurfaceAndShadeByTheNormal) {
+  const auto lit_patch = [](const Eigen::Vector3f& n) {
+    PointLayer l{patch(0.0f, 0.0f, 1.0f), {200, 200, 200}, {}, 1.0f, false, {}, 0.0f, true};
+    l.normals.assign(l.points.size(), n.normalized());
+    l.disc_radius_m = 0.9f * median_spacing(l.points);
+    Scene s;
+    s.layers.push_back(l);
+    return s;
+  };
+  RenderOptions o = options();
+  o.margin = 0.0f;
+  // Camera frame: the viewer is at -z; the light comes from the upper left (-x, -y in camera).
+  const Image facing = render(lit_patch({0.f, 0.f, -1.f}), o);
+  const Image away = render(lit_patch({1.f, 1.f, -0.3f}), o);
+  int holes = 0;
+  for (int y = 40; y < 260; ++y) {
+    for (int x = 100; x < 300; ++x) holes += facing.at(x, y) == kWhite;
+  }
+  EXPECT_EQ(holes, 0);
+  EXPECT_GT(facing.at(200, 150).r, away.at(200, 150).r + 20);
+  EXPECT_EQ(render(lit_patch({0.f, 0.f, -1.f}), o).rgb, facing.rgb);
+  // The flat colour is not what a lit disc shows; an unlit one shows it exactly.
+  Scene flat = lit_patch({0.f, 0.f, -1.f});
+  flat.layers[0].lit = false;
+  EXPECT_EQ(render(flat, o).at(200, 150), (Rgb{200, 200, 200}));
+  EXPECT_FALSE(facing.at(200, 150) == (Rgb{200, 200, 200}));
+}
+
+TEST(PointGrid, NearestDistancesSpacingAndNormals) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-0.2f, 0.2f);
+  std::vector<Eigen::Vector3f> a, b;
+  for (int k = 0; k < 800; ++k) a.emplace_back(u(rng), u(rng), u(rng));
+  for (int k = 0; k < 300; ++k) b.emplace_back(u(rng), u(rng), u(rng) + 0.05f);
+  const std::vector<float> d = nearest_distances(b, a, 0.05f);
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    float best = 1e9f;
+    for (const auto& p : a) best = std::min(best, (p - b[k]).norm());
+    EXPECT_NEAR(d[k], std::min(best, 0.05f), 1e-6f) << k;
+  }
+  // A 5 mm grid: spacing 5 mm; its normals are the grid's normal (either sign).
+  const std::vector<Eigen::Vector3f> g = patch(0.f, 0.f, 1.f);
+  EXPECT_NEAR(median_spacing(g), 0.005f, 0.0005f);
+  for (const auto& n : estimate_normals(g, 0.015f)) EXPECT_NEAR(std::abs(n.z()), 1.0f, 1e-4f);
+}
+
 TEST(RenderScene, EmptySceneIsBackgroundAndBadSizesThrow) {
   const Image img = render(Scene{}, options());
   for (std::size_t i = 0; i < img.rgb.size(); ++i) ASSERT_EQ(img.rgb[i], 255);
@@ -198,7 +286,8 @@ TEST(RenderScene, EmptySceneIsBackgroundAndBadSizesThrow) {
   bad.width_px = 0;
   EXPECT_THROW(render(Scene{}, bad), std::invalid_argument);
   Scene mismatched;
-  mismatched.layers.push_back({{{0.f, 0.f, 1.f}}, kRed, {kRed, kBlue}, 3.0f, false});
+  mismatched.layers.push_back(
+      {{{0.f, 0.f, 1.f}}, kRed, {kRed, kBlue}, 3.0f, false, {}, 0.0f, true});
   EXPECT_THROW(render(mismatched, options()), std::invalid_argument);
 }
 
