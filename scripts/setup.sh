@@ -12,9 +12,22 @@ packages=(build-essential cmake pkg-config git
           clang-14 libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh): clang and libFuzzer
           # RealSense .bag import (issue 18): Debian's ROS 1 bag reader and message headers
           librosbag-storage-dev libsensor-msgs-dev libstd-msgs-dev libroscpp-core-dev
-          python3-open3d)  # examples/python_open3d, the exec backend's worked method (issue 18)
+          python3-open3d  # examples/python_open3d, the exec backend's worked method (issue 18)
+          # report.html's 3D viewer (issue 18): headless Chromium runs its screenshot test
+          # (ctest -R viewer_screenshot, skipped without it); npm below fetches three.js
+          chromium)
+# Debian's npm only when there is no npm at all (a Node.js from elsewhere brings its own, and
+# Debian's would conflict with it).
+command -v npm >/dev/null || packages+=(npm)
 
 scripts/install_missing.sh setup "${packages[@]}"
+
+# three.js for the viewer, exactly as reports/viewer/package-lock.json pins it (report.html
+# inlines it; without it the page says where the viewer would be). Skipped when already there.
+if [[ ! -f reports/viewer/node_modules/three/package.json ]] ||
+   [[ reports/viewer/package-lock.json -nt reports/viewer/node_modules/three/package.json ]]; then
+  (cd reports/viewer && npm ci --no-audit --no-fund)
+fi
 
 build_dir=${BUILD_DIR:-build}
 jobs=${JOBS:-$(nproc)}

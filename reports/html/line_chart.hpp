@@ -21,8 +21,8 @@ struct LineChart {
   double reference = std::numeric_limits<double>::quiet_NaN();  ///< a dashed horizontal line
   std::string reference_label;
   bool reference_vertical = false;  ///< the dashed line at x = reference instead (a tolerance)
-  bool log_y = false;               ///< decades from the smallest positive value (latencies)
-  double y_max = 0.0;               ///< > 0: fixed top (linear axis)
+  bool log_y = false;  ///< decades from the smallest positive value (latencies)
+  double y_max = 0.0;  ///< > 0: fixed top (linear axis)
   int width_px = 640;
   int height_px = 260;
 };
