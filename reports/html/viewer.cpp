@@ -22,7 +22,7 @@ constexpr const char* kFormat = "bathbench.viewer/1";
 
 // The viewer: an ES module that loads the inlined three.js from blob: URLs (ES modules cannot
 // be inlined as such), draws the scene's layers and orbits on drag and wheel. It sets
-// data-viewer-status ("drawn" or "error: ..."), -points, -ink (non-background pixels read back
+// data-viewer-status ("drawn" or "error: ..."), -points (shown at first), -ink (non-background pixels read back
 // from the GL buffer after the first frame) and -rect on the host element.
 constexpr const char* kViewerJs = R"js(
 // bathbench's 3D viewer (reports/html/viewer.cpp inlines this file, and three.js, into
@@ -69,7 +69,9 @@ try {
     legend.textContent = '';
     const box = new THREE.Box3();
     points = 0;
-    for (const layer of s.clouds.concat(s.lines)) {
+    // The target and the first aligned cloud shown at first (the others a click away, so the
+    // clouds do not start as one speckle); every line shown.
+    for (const [idx, layer] of s.clouds.concat(s.lines).entries()) {
       const xyz = new Float32Array(layer.points_mm.length);
       for (let i = 0; i < xyz.length; ++i) xyz[i] = layer.points_mm[i] / 1000;
       const g = new THREE.BufferGeometry();
@@ -80,13 +82,14 @@ try {
       const obj = isLine
           ? new THREE.Line(g, new THREE.LineBasicMaterial({color: layer.color}))
           : new THREE.Points(g, new THREE.PointsMaterial({color: layer.color, size: 3, sizeAttenuation: false}));
+      obj.visible = isLine || idx < 2;
       if (isLine) obj.renderOrder = 1, obj.material.depthTest = false;
-      else points += xyz.length / 3;
+      else if (obj.visible) points += xyz.length / 3;
       scene.add(obj);
       const label = document.createElement('label');
       const box_ = document.createElement('input');
       box_.type = 'checkbox';
-      box_.checked = true;
+      box_.checked = obj.visible;
       box_.onchange = () => { obj.visible = box_.checked; draw(); };
       const swatch = document.createElement('span');
       swatch.style.cssText = 'display:inline-block;width:12px;height:12px;margin:0 4px;background:' + layer.color;

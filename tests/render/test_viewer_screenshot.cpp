@@ -146,7 +146,8 @@ TEST_F(ViewerScreenshot, DrawsTheBackAndABrokenViewerIsCaught) {
 
   EXPECT_EQ(judge(d[0], dir / "good.png"), "")
       << "status " << d[0].status << ", points " << d[0].points << ", ink " << d[0].ink;
-  EXPECT_EQ(d[0].points, "12000");  // the demo's first scene: 4 layers of 3000 points
+  // The demo's first scene: 4 clouds of 3000 points, the target and the first aligned one shown.
+  EXPECT_EQ(d[0].points, "6000");
   const std::string throws = judge(d[1], dir / "throws.png");
   EXPECT_NE(throws.find("status is 'error"), std::string::npos) << throws;
   const std::string empty = judge(d[2], dir / "empty.png");
