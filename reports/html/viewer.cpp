@@ -22,10 +22,10 @@ constexpr const char* kFormat = "bathbench.viewer/1";
 
 // The viewer: an ES module that loads the inlined three.js from blob: URLs (ES modules cannot
 // be inlined as such), draws the scene's layers and orbits on drag and wheel. It sets
-// data-viewer-status ("drawn" or "error: ..."), -points (shown at first), -ink (non-background pixels read back
-// from the GL buffer after the first frame) and -rect on the host element.
+// data-viewer-status ("drawn" or "error: ..."), -points (shown at first), -ink (non-background
+// pixels read back from the GL buffer after the first frame) and -rect on the host element.
 constexpr const char* kViewerJs = R"js(
-// bathbench's 3D viewer (reports/html/viewer.cpp inlines this file, and three.js, into
+// bathbench's 3D viewer (reports/html/viewer.cpp inlines this script, and three.js, into
 // report.html). three.js arrives as two text blocks; ES modules cannot be inlined as such, so
 // each becomes a blob: URL, with three.module.js's import of './three.core.js' pointed at the
 // core's blob. Everything else is plain WebGL through three: points, lines, a small orbit
