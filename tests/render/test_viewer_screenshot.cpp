@@ -91,15 +91,25 @@ std::string judge(const Dom& d, const fs::path& png) {
   return "";
 }
 
+// Skipped without Chromium or three.js, unless BATHBENCH_VIEWER_REQUIRED is set (CI sets it:
+// there a missing install is a failure, not a skip).
+#define VIEWER_SKIP_OR_FAIL(why)                           \
+  do {                                                     \
+    if (std::getenv("BATHBENCH_VIEWER_REQUIRED")) {        \
+      FAIL() << why << " (BATHBENCH_VIEWER_REQUIRED set)"; \
+    }                                                      \
+    GTEST_SKIP() << why;                                   \
+  } while (false)
+
 class ViewerScreenshot : public ::testing::Test {
  protected:
   void SetUp() override {
     if (chromium().empty() || !fs::exists(chromium())) {
-      GTEST_SKIP() << "no Chromium (apt-get install chromium, or set BATHBENCH_CHROMIUM)";
+      VIEWER_SKIP_OR_FAIL("no Chromium (apt-get install chromium, or set BATHBENCH_CHROMIUM)");
     }
     const fs::path three(three_dir_or_default(""));
     if (!fs::exists(three / "build" / "three.module.js")) {
-      GTEST_SKIP() << "no three.js at " << three << " (npm ci in reports/viewer)";
+      VIEWER_SKIP_OR_FAIL("no three.js at " << three << " (npm ci in reports/viewer)");
     }
   }
 };
