@@ -17,6 +17,7 @@ std::unique_ptr<Backend> make_o3d_ransac_icp_backend();
 std::unique_ptr<Backend> make_o3d_fgr_icp_backend();
 std::unique_ptr<Backend> make_o3d_p2plane_backend();
 std::unique_ptr<Backend> make_regional_backend();
+std::unique_ptr<Backend> make_nonrigid_graph_backend();
 std::unique_ptr<Backend> make_exec_backend();
 
 namespace {
@@ -35,6 +36,7 @@ std::vector<BackendEntry>& entries() {
       {"o3d_fgr_icp", make_o3d_fgr_icp_backend},
       {"o3d_p2plane", make_o3d_p2plane_backend},
       {"regional", make_regional_backend},
+      {"nonrigid_graph", make_nonrigid_graph_backend},
       {"exec", make_exec_backend},
   };
   return all;

@@ -29,3 +29,6 @@ endforeach()
 bathbench_test(test_registration_exec SOURCES test_exec.cpp LIBS bathbench_registration bathbench_patch)
 target_compile_definitions(test_registration_exec PRIVATE
                            BATHBENCH_PYTHON_OPEN3D="${BATHBENCH_PYTHON_OPEN3D}")
+# Issue 19: the non-rigid backend recovers a known bend of the patch, refuses bad input.
+bathbench_test(test_registration_nonrigid SOURCES test_nonrigid.cpp
+               LIBS bathbench_registration bathbench_patch)

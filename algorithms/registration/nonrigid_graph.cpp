@@ -1,0 +1,169 @@
+// `nonrigid_graph` (issue 19): a rigid backend (setting `rigid`) gives T0; an embedded
+// deformation graph on the T0-moved reference back (nodes every node_spacing_m) is then fitted to
+// the target by point-to-plane Gauss-Newton with an as-rigid-as-possible regulariser
+// (embedded_deformation.hpp). move(p) (regional.hpp's LocalMotion) moves a source point by its
+// blended node transforms; align() returns the least-squares rigid fit (Umeyama, no scale) of
+// that motion over the source's voxel points, so the rigid metrics see the deformation's best
+// rigid summary. No outline cue (boundary, spine groove, scapulae) is used explicitly: the
+// grooves and bumps only enter through the target's plane normals.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+#include "algorithms/registration/deformation_graph.hpp"
+#include "algorithms/registration/embedded_deformation.hpp"
+#include "algorithms/registration/fast_track_map.hpp"
+#include "algorithms/registration/regional.hpp"
+#include "algorithms/registration/registry.hpp"
+#include "algorithms/registration/stopwatch.hpp"
+
+namespace bathbench {
+namespace {
+
+struct NonrigidGraphSettings {
+  std::string rigid = "fast_track";  ///< the backend whose T the deformation refines
+  double source_voxel_m = 0.008;     ///< [m] source voxel edge of the data term
+  DeformationGraphSettings graph;
+  EmbeddedDeformationSettings fit;
+  /// 15/30 mm plane cells of the target: 10 mm cells hold too few points for a steady normal
+  /// at 1 mm noise (measured on the patch: the identity drifted 0.85 mm against 0.43 at 15 mm)
+  VoxelPlaneMapSettings map{0.015, 2, 6, 0.3};
+  /// [m] a fit moving a source point farther than this from the rigid estimate is thrown away
+  /// (the local motion falls back to T0): a back bends by millimetres to centimetres per frame.
+  double max_deformation_m = 0.05;
+  /// a deformation fit with a smaller share of source points on a target plane is discarded
+  double min_overlap = 0.5;
+};
+
+class NonrigidGraphBackend final : public Backend, public LocalMotion {
+ public:
+  NonrigidGraphBackend() {
+    table_.add("rigid", &s_.rigid, {"fast_track", "o3d_p2plane", "pcl_p2plane", "icp", "paper"},
+               "rigid backend (default settings) whose estimate the deformation refines");
+    table_.add("source_voxel_m", &s_.source_voxel_m, "m", {1e-3, 1.0},
+               "source voxel edge of the data term");
+    table_.add("node_spacing_m", &s_.graph.node_spacing_m, "m", {0.005, 1.0},
+               "voxel edge of the deformation graph's node sampling");
+    table_.add("node_neighbours", &s_.graph.node_neighbours, "", {1, 32},
+               "regulariser edges from each node to its nearest nodes");
+    table_.add("skin_nodes", &s_.graph.skin_nodes, "", {1, DeformationGraph::kMaxSkin},
+               "nearest nodes that move a point");
+    table_.add("iterations", &s_.fit.iterations, "", {1, 1000},
+               "Gauss-Newton steps (correspondences re-found in each)");
+    table_.add("coarse_iterations", &s_.fit.coarse_iterations, "", {0, 1000},
+               "the first steps on the coarsest plane level");
+    table_.add("smoothness", &s_.fit.smoothness, "", {0.0, 1e6},
+               "weight of the as-rigid-as-possible regulariser per unit of data weight");
+    table_.add("kernel_m", &s_.fit.kernel_m, "m", {1e-5, 1.0},
+               "Geman-McClure scale of the point-to-plane residuals");
+    table_.add("gate_m", &s_.fit.gate_m, "m", {1e-4, 1.0},
+               "a point farther than this from its target plane has no partner");
+    table_.add("cell_m", &s_.map.cell_m, "m", {1e-3, 1.0}, "finest target plane cell");
+    table_.add("levels", &s_.map.levels, "", {1, 8}, "target plane levels (cells double)");
+    table_.add("max_deformation_m", &s_.max_deformation_m, "m", {1e-4, 1.0},
+               "a fit moving a point farther than this from the rigid estimate is discarded");
+    table_.add("min_overlap", &s_.min_overlap, "", {0.0, 1.0},
+               "a fit with a smaller share of source points within gate_m of a plane is discarded");
+  }
+  std::string name() const override { return "nonrigid_graph"; }
+  std::string label() const override { return "Deformation graph (ours, non-rigid)"; }
+  std::string description() const override {
+    return "the `rigid` backend's T, then an embedded deformation graph (nodes every "
+           "node_spacing_m on the reference back, k-nearest-node skinning) fitted point-to-plane "
+           "with an as-rigid-as-possible regulariser, Geman-McClure weights and Gauss-Newton "
+           "(sparse LDLT); move(p) of regional.hpp applies the deformation, align() returns its "
+           "best rigid fit.";
+  }
+  SettingsTable& settings() override { return table_; }
+
+  Eigen::Vector3d move(const Eigen::Vector3d& p) const override { return graph_.warp(T0_ * p); }
+
+  RegistrationResult align_impl(const Cloud& source, const Cloud& target,
+                                const Eigen::Isometry3d& T_guess) override {
+    graph_ = DeformationGraph();
+    T0_ = T_guess;
+    Stopwatch total;
+    if (!rigid_ || rigid_name_ != s_.rigid) {
+      rigid_ = make_backend(s_.rigid);
+      rigid_name_ = s_.rigid;
+    }
+    RegistrationResult result = rigid_->align(source, target, T_guess);
+    // A rigid fit that stopped at its iteration cap on a bending back is still a start; only a
+    // non-finite or non-rigid one is not (the output guard returned the guess for it then).
+    const std::string rigid_status = result.status;
+    T0_ = result.T_target_source;
+    Stopwatch watch;
+    Points src_all, tgt;
+    for (const auto& p : source.points) {
+      if (p.allFinite()) src_all.push_back(p);
+    }
+    for (const auto& p : target.points) {
+      if (p.allFinite()) tgt.push_back(p);
+    }
+    const Points src = voxel_centroids(src_all, s_.source_voxel_m);
+    std::vector<Eigen::Vector3d> moved;
+    moved.reserve(src.size());
+    for (const auto& p : src) moved.push_back(T0_ * p.cast<double>());
+    result.stages.downsample_s += watch.lap();
+    if (!enough_nodes(moved)) {  // a patch smaller than the node spacing: the rigid answer
+      result.stages.total_s = total.seconds();
+      return result;
+    }
+    DeformationGraph graph(moved, s_.graph);
+    std::vector<DeformationGraph::Skin> skins;
+    skins.reserve(moved.size());
+    for (const auto& x : moved) skins.push_back(graph.skin(x));
+    const VoxelPlaneMap map(tgt, target.sensor_origin, s_.map);
+    const EmbeddedDeformationFit fit = fit_embedded_deformation(graph, moved, skins, map, s_.fit);
+    double largest = 0.0;
+    Eigen::Matrix3Xd from(3, moved.size()), to(3, moved.size());
+    for (std::size_t i = 0; i < moved.size(); ++i) {
+      const Eigen::Vector3d x = graph.warp(moved[i], skins[i]);
+      largest = std::max(largest, (x - moved[i]).norm());
+      from.col(static_cast<Eigen::Index>(i)) = src[i].cast<double>();
+      to.col(static_cast<Eigen::Index>(i)) = x;
+    }
+    const double share = static_cast<double>(fit.inliers) / static_cast<double>(moved.size());
+    if (share >= s_.min_overlap && largest <= s_.max_deformation_m) {
+      graph_ = std::move(graph);
+      result.T_target_source = Eigen::Isometry3d(Eigen::umeyama(from, to, false));
+      result.fitness_m = fit.rmse_m;
+      result.iterations += fit.iterations;
+      result.n_source = static_cast<int>(moved.size());
+      result.converged = true;
+      result.status = "ok";
+    } else if (result.converged) {  // the rigid answer stands
+      result.status = "ok";
+    } else {
+      result.status = "rigid: " + rigid_status + "; deformation: inlier share " +
+                      std::to_string(share) + ", largest move " + std::to_string(largest) + " m";
+    }
+    result.stages.fine_s += watch.lap();
+    result.stages.total_s = total.seconds();
+    return result;
+  }
+
+ private:
+  bool enough_nodes(const std::vector<Eigen::Vector3d>& points) const {
+    Points as_float;
+    for (const auto& p : points) as_float.push_back(p.cast<float>());
+    return static_cast<int>(voxel_centroids(as_float, s_.graph.node_spacing_m).size()) >
+           s_.graph.skin_nodes;
+  }
+
+  NonrigidGraphSettings s_;
+  SettingsTable table_;
+  std::unique_ptr<Backend> rigid_;
+  std::string rigid_name_;
+  Eigen::Isometry3d T0_ = Eigen::Isometry3d::Identity();
+  DeformationGraph graph_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_nonrigid_graph_backend() {
+  return std::make_unique<NonrigidGraphBackend>();
+}
+
+}  // namespace bathbench

@@ -1,0 +1,236 @@
+// Issue 19: the non-rigid backend `nonrigid_graph` on the back-like patch (a curved 40 x 50 cm
+// sheet with a spine groove and shoulder-blade bumps): a known smooth bend is recovered by its
+// local motion far better than by any rigid transform, the identity stays the identity, bad input
+// is refused with a clear message in a child process with a hang timeout, and the same input
+// gives the same bits.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "algorithms/registration/regional.hpp"
+#include "algorithms/registration/registry.hpp"
+#include "datasets/patch/back_patch.hpp"
+
+namespace bathbench {
+namespace {
+
+const BackPatchSettings kPatch;
+
+// A smooth bend: the patch turns about the x axis through its centre by an angle growing with
+// height (±bend_deg at the top and bottom edges: ±15 mm at 3.4°), bulges toward the camera by a
+// sideways bow (bow_m at the centre column, 0 at the side edges), then moves rigidly.
+Eigen::Vector3d bent(const Eigen::Vector3d& p, const Eigen::Isometry3d& rigid) {
+  constexpr double kBendDeg = 3.4, kBowM = 0.006;
+  const Eigen::Vector3d centre = back_patch_centre(kPatch);
+  const double angle = kBendDeg * M_PI / 180.0 * (p.y() - centre.y()) / (0.5 * kPatch.height_m);
+  const double u = (p.x() - centre.x()) / (0.5 * kPatch.width_m);
+  const Eigen::Vector3d bow(0.0, 0.0, -kBowM * std::cos(0.5 * M_PI * std::clamp(u, -1.0, 1.0)));
+  return rigid * (centre + Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()) * (p - centre) + bow);
+}
+
+Eigen::Isometry3d small_motion() {
+  const Eigen::Vector3d centre = back_patch_centre(kPatch);
+  return Eigen::Translation3d(centre + Eigen::Vector3d(0.004, -0.003, 0.002)) *
+         Eigen::AngleAxisd(1.5 * M_PI / 180.0, Eigen::Vector3d(0.3, 1.0, 0.2).normalized()) *
+         Eigen::Translation3d(-centre);
+}
+
+Cloud patch_cloud(std::uint64_t seed) {
+  Cloud cloud;
+  cloud.points = sample_back_patch(kPatch, seed);
+  return cloud;
+}
+
+// The noiseless surface on an inner 19 x 19 grid (the outer 1/20 left out: the sampled patch's
+// edge, where the target has no points beyond).
+std::vector<Eigen::Vector3d> grid() {
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 1; i < 20; ++i) {
+    for (int j = 1; j < 20; ++j) {
+      out.push_back(back_patch_point(kPatch, (i / 20.0 - 0.5) * kPatch.width_m,
+                                     (j / 20.0 - 0.5) * kPatch.height_m));
+    }
+  }
+  return out;
+}
+
+TEST(NonrigidGraph, IsListedAndHasALocalMotion) {
+  auto backend = make_backend("nonrigid_graph");
+  ASSERT_NE(local_motion_of(*backend), nullptr);
+  const Eigen::Vector3d p = back_patch_centre(kPatch);
+  EXPECT_LT((local_motion_of(*backend)->move(p) - p).norm(), 1e-12);  // before any align()
+}
+
+// The true skin normal at bent(p): from the bent surface's two tangents.
+Eigen::Vector3d bent_normal(const Eigen::Vector3d& p, const Eigen::Isometry3d& rigid) {
+  constexpr double h = 1e-4;
+  const Eigen::Vector3d du = bent(p + Eigen::Vector3d(h, 0, 0), rigid) - bent(p, rigid);
+  const Eigen::Vector3d dv = bent(p + Eigen::Vector3d(0, h, 0), rigid) - bent(p, rigid);
+  return du.cross(dv).normalized();
+}
+
+TEST(NonrigidGraph, RecoversAKnownSmoothBendFarBelowTheRigidFloor) {
+  const Eigen::Isometry3d rigid = small_motion();
+  const Cloud source = patch_cloud(41);
+  Cloud target = patch_cloud(42);
+  for (auto& p : target.points) p = bent(p.cast<double>(), rigid).cast<float>();
+  auto backend = make_backend("nonrigid_graph");
+  const auto result = backend->align(source, target, rigid);
+  ASSERT_TRUE(result.converged) << result.status;
+  const LocalMotion& local = *local_motion_of(*backend);
+  const auto points = grid();
+  Eigen::Matrix3Xd from(3, points.size()), to(3, points.size());
+  double bend_sq = 0.0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    from.col(k) = points[k];
+    to.col(k) = bent(points[k], rigid);
+    bend_sq += (to.col(k) - rigid * points[k]).squaredNorm();
+  }
+  // The rigid floor: the best rigid transform from the truth itself.
+  const Eigen::Isometry3d best(Eigen::umeyama(from, to, false));
+  double floor_sq = 0.0, floor_normal_sq = 0.0, local_sq = 0.0, local_normal_sq = 0.0,
+         returned_sq = 0.0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Eigen::Vector3d normal = bent_normal(points[k], rigid);
+    const Eigen::Vector3d floor_error = best * points[k] - to.col(k);
+    const Eigen::Vector3d local_error = local.move(points[k]) - to.col(k);
+    floor_sq += floor_error.squaredNorm();
+    floor_normal_sq += std::pow(floor_error.dot(normal), 2);
+    local_sq += local_error.squaredNorm();
+    local_normal_sq += std::pow(local_error.dot(normal), 2);
+    returned_sq += (result.T_target_source * points[k] - to.col(k)).squaredNorm();
+  }
+  const auto rms_mm = [&](double sq) { return 1e3 * std::sqrt(sq / points.size()); };
+  std::printf(
+      "[ nonrigid ] bend %.2f mm RMS; rigid floor %.3f mm (normal %.3f), align()'s T "
+      "%.3f mm, local motion %.3f mm (normal %.3f)\n",
+      rms_mm(bend_sq), rms_mm(floor_sq), rms_mm(floor_normal_sq), rms_mm(returned_sq),
+      rms_mm(local_sq), rms_mm(local_normal_sq));
+  ASSERT_GT(rms_mm(bend_sq), 4.0);          // the set-up: a bend of several millimetres...
+  ASSERT_GT(rms_mm(floor_normal_sq), 3.0);  // ...that no rigid transform follows
+  // Along the skin normal (what keeps the brush on the skin) the bend is recovered to 0.6 mm
+  // (the patch's noise is 1 mm); across it a smooth sheet leaves the motion barely observable
+  // and the error is mostly the rigid start's, yet the whole error is still far below the floor.
+  EXPECT_LT(rms_mm(local_normal_sq), 0.6);
+  EXPECT_LT(rms_mm(local_normal_sq), 0.2 * rms_mm(floor_normal_sq));
+  EXPECT_LT(rms_mm(local_sq), 0.6 * rms_mm(floor_sq));
+  EXPECT_GT(rms_mm(returned_sq), rms_mm(floor_sq) - 1e-9);  // align()'s T is rigid
+}
+
+TEST(NonrigidGraph, TheIdentityStaysTheIdentity) {
+  auto backend = make_backend("nonrigid_graph");
+  const auto result = backend->align(patch_cloud(7), patch_cloud(8), Eigen::Isometry3d::Identity());
+  ASSERT_TRUE(result.converged) << result.status;
+  const LocalMotion& local = *local_motion_of(*backend);
+  double sq = 0.0, worst = 0.0;
+  for (const auto& p : grid()) {
+    const double d = (local.move(p) - p).norm();
+    sq += d * d;
+    worst = std::max(worst, d);
+  }
+  const double rms_mm = 1e3 * std::sqrt(sq / grid().size());
+  // Its rigid base on the same input: the noise leaves it a few tenths of a millimetre off too.
+  auto base = make_backend("fast_track");
+  const auto base_result =
+      base->align(patch_cloud(7), patch_cloud(8), Eigen::Isometry3d::Identity());
+  double base_sq = 0.0;
+  for (const auto& p : grid()) base_sq += (base_result.T_target_source * p - p).squaredNorm();
+  const double base_mm = 1e3 * std::sqrt(base_sq / grid().size());
+  std::printf("[ nonrigid ] identity: fast_track %.3f mm RMS\n", base_mm);
+  EXPECT_LT(rms_mm, base_mm + 0.2);
+  std::printf("[ nonrigid ] identity: local motion %.3f mm RMS, %.3f mm max\n", rms_mm,
+              1e3 * worst);
+  EXPECT_LT(rms_mm, 0.6);
+  EXPECT_LT(1e3 * worst, 1.2);
+}
+
+// Runs `body` in a child with an alarm; returns the child's exception message, "returned: ..."
+// or what stopped it.
+std::string in_child(const std::function<void()>& body) {
+  constexpr unsigned kHangTimeoutS = 60;  // each case takes well under a second
+  int fds[2];
+  if (pipe(fds) != 0) return "pipe failed";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    alarm(kHangTimeoutS);
+    std::string message = "returned";
+    try {
+      body();
+    } catch (const std::invalid_argument& e) {
+      message = std::string("invalid_argument: ") + e.what();
+    } catch (const std::exception& e) {
+      message = std::string("other exception: ") + e.what();
+    }
+    if (write(fds[1], message.data(), message.size()) < 0) _exit(3);
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string out;
+  char buffer[512];
+  for (ssize_t got; (got = read(fds[0], buffer, sizeof buffer)) > 0;) out.append(buffer, got);
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return out;
+}
+
+TEST(NonrigidGraph, RefusesBadInputClearlyWithoutCrashOrHang) {
+  const Cloud good = patch_cloud(3);
+  Cloud empty, nans, few, huge;
+  nans.points.assign(500, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
+  few.points.assign(good.points.begin(), good.points.begin() + 10);
+  for (const auto& p : good.points) huge.points.push_back(p + Eigen::Vector3f(3e3f, 0.f, 0.f));
+  struct Case {
+    const char* what;
+    const Cloud* source;
+    const Cloud* target;
+    const char* expected;  ///< a part of the message
+  };
+  const Case cases[] = {
+      {"empty source", &empty, &good, "source cloud has 0 finite points"},
+      {"all-NaN target", &good, &nans, "target cloud has 0 finite points"},
+      {"10 points", &few, &good, "source cloud has 10 finite points"},
+      {"3 km from the origin", &huge, &huge, "beyond 1e+03 m"},
+  };
+  for (const Case& c : cases) {
+    const std::string got = in_child([&] {
+      auto backend = make_backend("nonrigid_graph");
+      backend->align(*c.source, *c.target, Eigen::Isometry3d::Identity());
+    });
+    EXPECT_NE(got.find("invalid_argument"), std::string::npos) << c.what << ": " << got;
+    EXPECT_NE(got.find(c.expected), std::string::npos) << c.what << ": " << got;
+  }
+  auto backend = make_backend("nonrigid_graph");
+  EXPECT_THROW(backend->settings().set("node_spacing_m", "0"), std::invalid_argument);
+  EXPECT_THROW(backend->settings().set("rigid", "nonrigid_graph"), std::invalid_argument);
+}
+
+TEST(NonrigidGraph, SameInputSameBits) {
+  const Cloud source = patch_cloud(41);
+  Cloud target = patch_cloud(42);
+  for (auto& p : target.points) p = bent(p.cast<double>(), small_motion()).cast<float>();
+  std::vector<Eigen::Vector3d> moved[2];
+  Eigen::Matrix4d T[2];
+  for (int run = 0; run < 2; ++run) {
+    auto backend = make_backend("nonrigid_graph");
+    const auto result = backend->align(source, target, small_motion());
+    ASSERT_TRUE(result.converged) << result.status;
+    T[run] = result.T_target_source.matrix();
+    for (const auto& p : grid()) moved[run].push_back(local_motion_of(*backend)->move(p));
+  }
+  EXPECT_EQ(std::memcmp(T[0].data(), T[1].data(), sizeof(T[0])), 0);
+  for (std::size_t k = 0; k < moved[0].size(); ++k)
+    ASSERT_EQ(std::memcmp(moved[0][k].data(), moved[1][k].data(), sizeof(moved[0][k])), 0);
+}
+
+}  // namespace
+}  // namespace bathbench
