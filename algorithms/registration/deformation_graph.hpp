@@ -10,7 +10,7 @@
 namespace bathbench {
 
 struct DeformationGraphSettings {
-  double node_spacing_m = 0.035;  ///< [m] voxel edge of the node sampling
+  double node_spacing_m = 0.040;  ///< [m] voxel edge of the node sampling
   int node_neighbours = 6;        ///< graph edges from each node to its nearest nodes
   int skin_nodes = 4;             ///< nodes that move a point (at most kMaxSkin)
 };

@@ -13,11 +13,11 @@
 namespace bathbench {
 
 struct EmbeddedDeformationSettings {
-  int iterations = 8;         ///< Gauss-Newton steps, each with re-found correspondences
+  int iterations = 5;         ///< Gauss-Newton steps, each with re-found correspondences
   int coarse_iterations = 2;  ///< the first of them on the map's coarsest level
   /// lambda per unit of data weight: E_reg is scaled by (data points / edges) so that the
   /// balance does not depend on how densely the source is sampled.
-  double smoothness = 3.0;
+  double smoothness = 10.0;
   double kernel_m = 0.005;       ///< [m] Geman-McClure scale of the data term
   double gate_m = 0.015;         ///< [m] a point farther than this from its plane has no partner
   double damping = 1e-6;         ///< Levenberg damping, per unit of the mean diagonal

@@ -26,9 +26,11 @@ struct NonrigidGraphSettings {
   double source_voxel_m = 0.008;     ///< [m] source voxel edge of the data term
   DeformationGraphSettings graph;
   EmbeddedDeformationSettings fit;
-  /// 15/30 mm plane cells of the target: 10 mm cells hold too few points for a steady normal
-  /// at 1 mm noise (measured on the patch: the identity drifted 0.85 mm against 0.43 at 15 mm)
-  VoxelPlaneMapSettings map{0.015, 2, 6, 0.3};
+  /// 6/12 mm plane cells of the target: a D455 back at 0.86 m has ~18 points in a 6 mm cell;
+  /// measured on the track protocol (arch and tilt s1), 15 mm cells left the tracked back's
+  /// normal error at 2.5-2.8 mm, 6 mm ones at 0.5-0.7 (curvature and the sensor's depth steps
+  /// inside a larger cell bias its plane). Sparser clouds need larger cells (cell_m).
+  VoxelPlaneMapSettings map{0.006, 2, 6, 0.3};
   /// [m] a fit moving a source point farther than this from the rigid estimate is thrown away
   /// (the local motion falls back to T0): a back bends by millimetres to centimetres per frame.
   double max_deformation_m = 0.05;

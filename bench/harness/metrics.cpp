@@ -213,19 +213,45 @@ NnResidual aligned_nn_residual_m(const Points& source, const Eigen::Isometry3d& 
   return nn_residual_m(aligned, target);
 }
 
+MovedSource unmoved_source(const Correspondences& truth, const Points& source_back) {
+  return {truth.source, source_back, voxel_centroids(source_back, kPaperVoxelM)};
+}
+
+MovedSource move_source(const MovedSource& source, const PointMotion& motion) {
+  MovedSource out;
+  out.truth.reserve(source.truth.size());
+  for (const auto& p : source.truth) out.truth.push_back(motion(p));
+  for (const Points* from : {&source.back, &source.back_voxels}) {
+    Points& to = from == &source.back ? out.back : out.back_voxels;
+    to.reserve(from->size());
+    for (const auto& p : *from) to.push_back(motion(p.cast<double>()).cast<float>());
+  }
+  return out;
+}
+
 PairMetrics evaluate_pair(const Correspondences& truth, const Eigen::Isometry3d& T_target_source,
                           const Eigen::Isometry3d& T_chair_camera, const Points& source_back,
                           const Points& target_back) {
+  const MovedSource moved =
+      move_source(unmoved_source(truth, source_back),
+                  [&](const Eigen::Vector3d& p) { return T_target_source * p; });
+  return evaluate_moved(truth, moved, T_target_source, T_chair_camera, target_back);
+}
+
+PairMetrics evaluate_moved(const Correspondences& truth, const MovedSource& moved,
+                           const Eigen::Isometry3d& T_target_source,
+                           const Eigen::Isometry3d& T_chair_camera, const Points& target_back) {
+  if (moved.truth.size() != truth.size())
+    throw std::invalid_argument("evaluate_moved: the moved points and the truth differ in number");
   PairMetrics m;
   m.n_points = static_cast<int>(truth.size());
-  const NnResidual full = aligned_nn_residual_m(source_back, T_target_source, target_back);
+  const NnResidual full = nn_residual_m(moved.back, target_back);
   m.nn_rmse_mm = 1000.0 * full.rmse_m;
   m.nn_rmse_x_mm = 1000.0 * full.x_m;
   m.nn_rmse_y_mm = 1000.0 * full.y_m;
   m.nn_rmse_z_mm = 1000.0 * full.z_m;
-  Points voxel_aligned = voxel_centroids(source_back, kPaperVoxelM);
-  for (auto& p : voxel_aligned) p = (T_target_source * p.cast<double>()).cast<float>();
-  const NnResidual voxel = nn_residual_m(voxel_aligned, voxel_centroids(target_back, kPaperVoxelM));
+  const NnResidual voxel =
+      nn_residual_m(moved.back_voxels, voxel_centroids(target_back, kPaperVoxelM));
   m.nn_voxel_rmse_mm = 1000.0 * voxel.rmse_m;
   m.nn_voxel_rmse_x_mm = 1000.0 * voxel.x_m;
   m.nn_voxel_rmse_y_mm = 1000.0 * voxel.y_m;
@@ -243,7 +269,7 @@ PairMetrics evaluate_pair(const Correspondences& truth, const Eigen::Isometry3d&
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   const bool has_normals = truth.normal.size() == truth.size();
   for (std::size_t k = 0; k < truth.size(); ++k) {
-    const Eigen::Vector3d error = T_target_source * truth.source[k] - truth.target[k];
+    const Eigen::Vector3d error = moved.truth[k] - truth.target[k];
     const Eigen::Vector3d error_chair = R_chair_camera * error;
     axis_sum += error_chair.cwiseAbs2();
     if (has_normals) normal_sum += std::pow(error.dot(truth.normal[k]), 2);

@@ -2,6 +2,7 @@
 // The accuracy metrics of DESIGN.md ("Metrics"), defined here and nowhere else. All inputs are
 // in the camera frame and in metres; the results are in millimetres and degrees.
 #include <Eigen/Geometry>
+#include <functional>
 #include <vector>
 
 #include "algorithms/cloud.hpp"
@@ -86,5 +87,27 @@ struct PairMetrics {
 PairMetrics evaluate_pair(const Correspondences& truth, const Eigen::Isometry3d& T_target_source,
                           const Eigen::Isometry3d& T_chair_camera, const Points& source_back,
                           const Points& target_back);
+
+/// A point's motion from the source frame into the target's (a backend's LocalMotion, issue 19).
+using PointMotion = std::function<Eigen::Vector3d(const Eigen::Vector3d&)>;
+
+/// Where an estimate puts the source side of the metrics: the truth's s_k, the source back and
+/// its kPaperVoxelM centroids (voxelled before the move, as evaluate_pair does).
+struct MovedSource {
+  Vectors truth;
+  Points back;
+  Points back_voxels;
+};
+/// The source side as it is (the identity), ready to be moved step by step.
+MovedSource unmoved_source(const Correspondences& truth, const Points& source_back);
+/// Every point of `source` moved by `motion` (a chain step: apply to the last step's output).
+MovedSource move_source(const MovedSource& source, const PointMotion& motion);
+
+/// evaluate_pair for a non-rigid estimate: the ground-truth and NN fields measure the moved
+/// points; rot_err_deg and trans_err_mm measure T_target_source, the estimate's rigid summary.
+/// With every point moved by T_target_source it gives evaluate_pair's figures bit for bit.
+PairMetrics evaluate_moved(const Correspondences& truth, const MovedSource& moved,
+                           const Eigen::Isometry3d& T_target_source,
+                           const Eigen::Isometry3d& T_chair_camera, const Points& target_back);
 
 }  // namespace bathbench::harness

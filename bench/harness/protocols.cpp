@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "algorithms/registration/regional.hpp"
 #include "bench/harness/perturbation_protocol.hpp"
 #include "bench/harness/scene_protocol.hpp"
 #include "bench/harness/session_protocol.hpp"
@@ -74,6 +75,17 @@ void put_occlusion(json& record, const SequenceSource& sequence, int i, int j) {
   const std::optional<double> b = sequence.occluded_back_share(j);
   record["occluded_back_share_source"] = a ? json(*a) : json(nullptr);
   record["occluded_back_share_target"] = b ? json(*b) : json(nullptr);
+}
+
+// A backend with a local motion (regional.hpp) is scored by where that motion puts each point
+// (issue 19), and its rigid T's ground-truth RMSE is kept beside as rigid_rmse_mm; a rigid
+// backend's record is what it always was.
+const LocalMotion* scored_motion(const Backend& backend) {
+  return local_motion_of(backend);
+}
+
+PointMotion motion_of(const LocalMotion& local) {
+  return [&local](const Eigen::Vector3d& p) { return local.move(p); };
 }
 
 }  // namespace
@@ -238,8 +250,17 @@ std::vector<json> run_pair(const ProtocolContext& c) {
       put_alignment(record, run);
       // The backend's own fit (RMSE of its inlier correspondences): no ground truth needed.
       if (c.baseline == nullptr) record["fitness_mm"] = number_or_null(run.result.fitness_m * 1e3);
-      put_metrics(record, evaluate_pair(truth, run.result.T_target_source, info.T_chair_camera,
-                                        source.points, target.points));
+      const PairMetrics rigid = evaluate_pair(truth, run.result.T_target_source,
+                                              info.T_chair_camera, source.points, target.points);
+      if (const LocalMotion* local = scored_motion(c.backend)) {
+        const MovedSource moved =
+            move_source(unmoved_source(truth, source.points), motion_of(*local));
+        put_metrics(record, evaluate_moved(truth, moved, run.result.T_target_source,
+                                           info.T_chair_camera, target.points));
+        record["rigid_rmse_mm"] = number_or_null(rigid.rmse_mm);
+      } else {
+        put_metrics(record, rigid);
+      }
     }
     records.push_back(record);
     c.tick("repeat " + std::to_string(r + 1) + "/" + std::to_string(c.repeats));
@@ -283,6 +304,10 @@ std::vector<json> run_track(const ProtocolContext& c) {
     std::vector<double> latency, frame_cpu, frame_rmse, frame_floor, frame_nn;
     double cpu_s = 0.0;
     std::vector<int> frame_index;
+    // A local motion chains point by point: frame 0's points moved through every step's motion.
+    const LocalMotion* local = scored_motion(c.backend);
+    MovedSource tracked;
+    if (local != nullptr) tracked = unmoved_source(truth[last], clouds[0].points);
     std::string status = "ok";
     bool converged = true;
     int failed = 0;
@@ -313,11 +338,19 @@ std::vector<json> run_track(const ProtocolContext& c) {
       }
       T_k_0 = increment * T_k_0;
       guess = increment;
+      if (local != nullptr) {
+        const PointMotion step =
+            run.ok ? motion_of(*local) : [&](const Eigen::Vector3d& p) { return increment * p; };
+        tracked = move_source(tracked, step);
+      }
       latency.push_back(run.runtime_s);
       frame_cpu.push_back(run.cpu_s);
       cpu_s += run.cpu_s;
       frame_index.push_back(index[k]);
-      const PairMetrics at_k = evaluate_pair(truth[k], T_k_0, info.T_chair_camera, {}, {});
+      const PairMetrics at_k =
+          local != nullptr && truth[k].size() == tracked.truth.size()
+              ? evaluate_moved(truth[k], {tracked.truth, {}, {}}, T_k_0, info.T_chair_camera, {})
+              : evaluate_pair(truth[k], T_k_0, info.T_chair_camera, {}, {});
       frame_rmse.push_back(at_k.rmse_mm);
       frame_floor.push_back(at_k.floor_rmse_mm);
       // The step's fit to the next frame's surface (NN residual, no ground truth needed).
@@ -359,8 +392,15 @@ std::vector<json> run_track(const ProtocolContext& c) {
       }
       record["frame_occluded_back_share"] = hidden;
     }
-    put_metrics(record, evaluate_pair(truth[last], T_k_0, info.T_chair_camera, clouds[0].points,
-                                      clouds[last].points));
+    const PairMetrics rigid = evaluate_pair(truth[last], T_k_0, info.T_chair_camera,
+                                            clouds[0].points, clouds[last].points);
+    if (local != nullptr) {
+      put_metrics(record, evaluate_moved(truth[last], tracked, T_k_0, info.T_chair_camera,
+                                         clouds[last].points));
+      record["rigid_rmse_mm"] = number_or_null(rigid.rmse_mm);
+    } else {
+      put_metrics(record, rigid);
+    }
     records.push_back(record);
     c.tick("repeat " + std::to_string(r + 1) + "/" + std::to_string(c.repeats));
   }

@@ -8,6 +8,7 @@
 
 #include "algorithms/pipeline/pipeline_settings.hpp"
 #include "algorithms/pipeline/scene_pipeline.hpp"
+#include "algorithms/registration/regional.hpp"
 #include "bench/harness/error_histogram.hpp"
 #include "bench/harness/metrics.hpp"
 #include "bench/harness/session_figures.hpp"
@@ -25,6 +26,9 @@ struct Estimate {
   Eigen::Isometry3d T_total = Eigen::Isometry3d::Identity();  // T_{frame,0}
   double ready_s = 0.0;
   int frame = 0;  // the frame it was registered on
+  /// With a local motion (issue 19): frame 0's skin points (the truth's s_k) where the chained
+  /// local motions put them; empty for a rigid backend, which T_total moves.
+  Vectors tracked_truth;
 };
 
 // Running sums over the scored frame x path-point pairs: the memory does not grow with the
@@ -52,6 +56,13 @@ std::vector<Eigen::Vector3d> positions_of(const std::vector<PathPoint>& path) {
   out.reserve(path.size());
   for (const PathPoint& p : path) out.push_back(p.position);
   return out;
+}
+
+double rms_error_m(const Correspondences& truth, const Vectors& moved) {
+  if (truth.size() == 0 || moved.size() != truth.size()) return NAN;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < truth.size(); ++k) sum += (moved[k] - truth.target[k]).squaredNorm();
+  return std::sqrt(sum / double(truth.size()));
 }
 
 double rms_error_m(const Correspondences& truth, const Eigen::Isometry3d& T) {
@@ -123,6 +134,10 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
   const double t0 = time_of(0);
   Estimate in_use{preset_camera, Eigen::Isometry3d::Identity(), t0, 0};
   std::optional<Estimate> pending;  // realtime: registered, not yet done
+  // Issue 19: a local motion is scored by where it puts frame 0's skin points, chained as the
+  // dynamic path chains the path (the truth's s_k are the same points in every frame's truth).
+  const LocalMotion* local = s.dynamic.local_motion ? local_motion_of(c.backend) : nullptr;
+  std::optional<Vectors> tracked;  // the last accepted registration's; none before the first
   double busy_until = t0;
 
   PathSums sums;
@@ -181,7 +196,15 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
       latencies.push_back(cpu);
       wall_latencies.push_back(std::chrono::duration<double>(WallClock::now() - wall0).count());
       frame_latency = cpu;
-      Estimate e{dynamic.path(), dynamic.T_total(), t + (realtime ? cpu : 0.0), j};
+      if (local != nullptr && update.moved) {  // outside the timed part: scoring, not the method
+        const Vectors& from = s.dynamic.chain && tracked ? *tracked : truth.source;
+        Vectors to;
+        to.reserve(from.size());
+        for (const auto& p : from) to.push_back(local->move(p));
+        tracked = std::move(to);
+      }
+      Estimate e{dynamic.path(), dynamic.T_total(), t + (realtime ? cpu : 0.0), j,
+                 tracked ? *tracked : Vectors{}};
       if (realtime) {
         pending = std::move(e);
         busy_until = t + cpu;
@@ -194,7 +217,10 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
 
     // Score frame j with the path in use at its time.
     const PathError err = path_error(positions_of(in_use.path), anchors, mesh, s.error);
-    const double gt_m = rms_error_m(truth, in_use.T_total);
+    const double gt_m =
+        local == nullptr ? rms_error_m(truth, in_use.T_total)
+                         : rms_error_m(truth, in_use.tracked_truth.empty() ? truth.source
+                                                                           : in_use.tracked_truth);
     const double floor_m =
         truth.size() >= 3 ? rms_error_m(truth, best_rigid_transform(truth.source, truth.target))
                           : NAN;

@@ -28,3 +28,8 @@ if(TARGET bathbench_plain_recipes)
   target_compile_definitions(bench_wrapper_cost PRIVATE
                              BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Issue 19: where nonrigid_graph's time goes (its stages on the back patch).
+add_executable(bench_nonrigid bench_nonrigid.cpp)
+target_link_libraries(bench_nonrigid PRIVATE bathbench_registration bathbench_patch
+                                             benchmark::benchmark bathbench_warnings)

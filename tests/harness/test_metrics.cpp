@@ -342,6 +342,61 @@ TEST(Metrics, EvaluatePairAlignsTheSourceBeforeTheNearestNeighbours) {
   EXPECT_TRUE(std::isnan(none.floor_rmse_mm));
 }
 
+// Issue 19: a non-rigid estimate is scored by where it moves each point.
+TEST(Metrics, EvaluateMovedEqualsEvaluatePairForARigidMotionBitForBit) {
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  Correspondences truth;
+  Points source_back, target_back;
+  const Eigen::Isometry3d T_true = random_rigid(rng), T_est = random_rigid(rng) * T_true;
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::Vector3d p(u(rng), u(rng), 0.9 + 0.1 * u(rng));
+    truth.source.push_back(p);
+    truth.target.push_back(T_true * p + Eigen::Vector3d(0.0, 0.0, 0.002 * u(rng)));
+    truth.normal.push_back(Eigen::Vector3d::UnitZ());
+    source_back.push_back(p.cast<float>());
+    target_back.push_back((T_true * p).cast<float>());
+  }
+  const Eigen::Isometry3d T_chair_camera(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  const PairMetrics a = evaluate_pair(truth, T_est, T_chair_camera, source_back, target_back);
+  const MovedSource moved = move_source(unmoved_source(truth, source_back),
+                                        [&](const Eigen::Vector3d& p) { return T_est * p; });
+  const PairMetrics b = evaluate_moved(truth, moved, T_est, T_chair_camera, target_back);
+  for (double PairMetrics::*f :
+       {&PairMetrics::rmse_mm, &PairMetrics::rmse_x_mm, &PairMetrics::rmse_normal_mm,
+        &PairMetrics::rmse_tangential_mm, &PairMetrics::floor_rmse_mm, &PairMetrics::rot_err_deg,
+        &PairMetrics::trans_err_mm, &PairMetrics::nn_rmse_mm, &PairMetrics::nn_voxel_rmse_mm}) {
+    EXPECT_EQ(a.*f, b.*f);
+  }
+  EXPECT_GT(a.rmse_mm, 1.0);
+}
+
+TEST(Metrics, EvaluateMovedScoresTheMovedPointsNotTheRigidSummary) {
+  Correspondences truth = four_points();
+  // A non-rigid truth: each point lifted by 1 mm times its index along z (the normal).
+  for (std::size_t k = 0; k < truth.source.size(); ++k) {
+    truth.target.push_back(truth.source[k] + Eigen::Vector3d(0, 0, 0.001 * double(k)));
+    truth.normal.push_back(Eigen::Vector3d::UnitZ());
+  }
+  MovedSource exact;
+  exact.truth = truth.target;  // a motion that follows the truth exactly
+  const PairMetrics m = evaluate_moved(truth, exact, Eigen::Isometry3d::Identity(),
+                                       Eigen::Isometry3d::Identity(), {});
+  EXPECT_EQ(m.rmse_mm, 0.0);
+  EXPECT_GT(m.floor_rmse_mm, 0.1);  // below the rigid floor, which no rigid T reaches
+  // Off by 2 mm along z at one point of four: sqrt(4 / 4) = 1 mm, all of it normal.
+  exact.truth[1].z() += 0.002;
+  const PairMetrics off = evaluate_moved(truth, exact, Eigen::Isometry3d::Identity(),
+                                         Eigen::Isometry3d::Identity(), {});
+  EXPECT_NEAR(off.rmse_mm, 1.0, 1e-9);
+  EXPECT_NEAR(off.rmse_normal_mm, 1.0, 1e-9);
+  EXPECT_NEAR(off.rmse_tangential_mm, 0.0, 1e-6);
+  exact.truth.pop_back();
+  EXPECT_THROW(evaluate_moved(truth, exact, Eigen::Isometry3d::Identity(),
+                              Eigen::Isometry3d::Identity(), {}),
+               std::invalid_argument);
+}
+
 TEST(Metrics, GroundTruthCorrespondencesUseBackPointsWithAFace) {
   Mesh a;
   a.vertices = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};

@@ -42,6 +42,14 @@ Eigen::Isometry3d small_motion() {
          Eigen::Translation3d(-centre);
 }
 
+// The patch is sampled sparser than a D455 back (20k points over 0.2 m^2: a 6 mm cell, the
+// default, holds ~4 points, fewer than a plane needs), so its target planes take 15 mm cells.
+std::unique_ptr<Backend> nonrigid() {
+  auto backend = make_backend("nonrigid_graph");
+  backend->settings().set("cell_m", "0.015");
+  return backend;
+}
+
 Cloud patch_cloud(std::uint64_t seed) {
   Cloud cloud;
   cloud.points = sample_back_patch(kPatch, seed);
@@ -62,7 +70,7 @@ std::vector<Eigen::Vector3d> grid() {
 }
 
 TEST(NonrigidGraph, IsListedAndHasALocalMotion) {
-  auto backend = make_backend("nonrigid_graph");
+  auto backend = nonrigid();
   ASSERT_NE(local_motion_of(*backend), nullptr);
   const Eigen::Vector3d p = back_patch_centre(kPatch);
   EXPECT_LT((local_motion_of(*backend)->move(p) - p).norm(), 1e-12);  // before any align()
@@ -81,7 +89,7 @@ TEST(NonrigidGraph, RecoversAKnownSmoothBendFarBelowTheRigidFloor) {
   const Cloud source = patch_cloud(41);
   Cloud target = patch_cloud(42);
   for (auto& p : target.points) p = bent(p.cast<double>(), rigid).cast<float>();
-  auto backend = make_backend("nonrigid_graph");
+  auto backend = nonrigid();
   const auto result = backend->align(source, target, rigid);
   ASSERT_TRUE(result.converged) << result.status;
   const LocalMotion& local = *local_motion_of(*backend);
@@ -125,7 +133,7 @@ TEST(NonrigidGraph, RecoversAKnownSmoothBendFarBelowTheRigidFloor) {
 }
 
 TEST(NonrigidGraph, TheIdentityStaysTheIdentity) {
-  auto backend = make_backend("nonrigid_graph");
+  auto backend = nonrigid();
   const auto result = backend->align(patch_cloud(7), patch_cloud(8), Eigen::Isometry3d::Identity());
   ASSERT_TRUE(result.converged) << result.status;
   const LocalMotion& local = *local_motion_of(*backend);
@@ -203,13 +211,13 @@ TEST(NonrigidGraph, RefusesBadInputClearlyWithoutCrashOrHang) {
   };
   for (const Case& c : cases) {
     const std::string got = in_child([&] {
-      auto backend = make_backend("nonrigid_graph");
+      auto backend = nonrigid();
       backend->align(*c.source, *c.target, Eigen::Isometry3d::Identity());
     });
     EXPECT_NE(got.find("invalid_argument"), std::string::npos) << c.what << ": " << got;
     EXPECT_NE(got.find(c.expected), std::string::npos) << c.what << ": " << got;
   }
-  auto backend = make_backend("nonrigid_graph");
+  auto backend = nonrigid();
   EXPECT_THROW(backend->settings().set("node_spacing_m", "0"), std::invalid_argument);
   EXPECT_THROW(backend->settings().set("rigid", "nonrigid_graph"), std::invalid_argument);
 }
@@ -221,7 +229,7 @@ TEST(NonrigidGraph, SameInputSameBits) {
   std::vector<Eigen::Vector3d> moved[2];
   Eigen::Matrix4d T[2];
   for (int run = 0; run < 2; ++run) {
-    auto backend = make_backend("nonrigid_graph");
+    auto backend = nonrigid();
     const auto result = backend->align(source, target, small_motion());
     ASSERT_TRUE(result.converged) << result.status;
     T[run] = result.T_target_source.matrix();
