@@ -1,9 +1,12 @@
 // Where nonrigid_graph's time goes (issue 19), on the back patch of datasets/patch (20k points a
 // cloud, a frame of motion apart): the whole align() and each of its stages on their own, with
-// the default settings (8 mm source voxels, 35 mm nodes, 8 Gauss-Newton steps). CPU time: wall
+// the default settings (8 mm source voxels, 40 mm nodes, 5 Gauss-Newton steps) but 15 mm target
+// cells (the patch is sparser than a D455 back). CPU time: wall
 // time is not trustworthy on a shared machine.
 // Run: build/bin/bench_nonrigid [--benchmark_filter=...] [--benchmark_format=json]
 #include <benchmark/benchmark.h>
+
+#include <string>
 
 #include "algorithms/registration/deformation_graph.hpp"
 #include "algorithms/registration/embedded_deformation.hpp"
@@ -42,6 +45,8 @@ std::vector<Eigen::Vector3d> source_voxels() {
 
 void BM_Align(benchmark::State& state, const char* backend_name) {
   auto backend = make_backend(backend_name);
+  // The patch is sparser than a D455 back: its planes take 15 mm cells (test_nonrigid.cpp).
+  if (std::string(backend_name) == "nonrigid_graph") backend->settings().set("cell_m", "0.015");
   for (auto _ : state) {
     const auto r = backend->align(patch_pair().source, patch_pair().target, patch_pair().truth);
     benchmark::DoNotOptimize(r.T_target_source.data());
@@ -93,7 +98,7 @@ BENCHMARK_CAPTURE(BM_Align, nonrigid_graph, "nonrigid_graph")->Unit(benchmark::k
 BENCHMARK(BM_SourceVoxels)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GraphAndSkins)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TargetPlanes)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_GaussNewton)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GaussNewton)->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace bathbench
