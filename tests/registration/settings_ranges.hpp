@@ -1,7 +1,8 @@
 #pragma once
 // Every numeric setting of a table rejects a value just outside its declared range, naming the
-// key, the value and the range, and accepts both ends; a bool rejects what is not one. Shared by
-// the backends' bad-input test and the pipeline's settings test.
+// key, the value and the range, and accepts both ends; a bool rejects what is not one; a choice
+// accepts each of its values and refuses another. Shared by the backends' bad-input test and the
+// pipeline's settings test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,6 +22,23 @@ inline void expect_every_range_enforced(SettingsTable& table) {
       continue;
     }
     if (setting.type == "text") continue;  // free text has no range; its check is its backend's
+    if (setting.type == "string") {        // one of a list: each allowed value set, another refused
+      std::size_t start = 0;
+      while (start <= setting.range.size()) {
+        const std::size_t bar = std::min(setting.range.find('|', start), setting.range.size());
+        EXPECT_NO_THROW(table.set(setting.name, setting.range.substr(start, bar - start)));
+        start = bar + 1;
+      }
+      try {
+        table.set(setting.name, "not-a-choice");
+        ADD_FAILURE() << "accepted not-a-choice";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("'" + setting.name + "'"), std::string::npos)
+            << e.what();
+      }
+      table.set(setting.name, setting.default_value);
+      continue;
+    }
     ASSERT_TRUE(setting.type == "int" || setting.type == "double") << setting.type;
     const auto dots = setting.range.find("..");
     ASSERT_NE(dots, std::string::npos) << "no declared range";
