@@ -132,7 +132,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
       anchor_on_mesh(mesh0, positions_of(preset_camera), s.anchor_max_distance_m);
   DynamicPath dynamic(c.backend, s.dynamic, preset_camera, back0.back_camera);
   const double t0 = time_of(0);
-  Estimate in_use{preset_camera, Eigen::Isometry3d::Identity(), t0, 0};
+  Estimate in_use{preset_camera, Eigen::Isometry3d::Identity(), t0, 0, {}};
   std::optional<Estimate> pending;  // realtime: registered, not yet done
   // Issue 19: a local motion is scored by where it puts frame 0's skin points, chained as the
   // dynamic path chains the path (the truth's s_k are the same points in every frame's truth).
