@@ -28,3 +28,11 @@ if(TARGET bathbench_plain_recipes)
   target_compile_definitions(bench_wrapper_cost PRIVATE
                              BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# fast_track per stage (issue 15 item 2) on full-resolution synthetic tilt frames.
+if(TARGET bathbench_sequence)
+  add_executable(bench_fast_track bench_fast_track.cpp)
+  target_link_libraries(bench_fast_track PRIVATE bathbench_registration bathbench_sequence
+                                                 benchmark::benchmark bathbench_warnings)
+  target_compile_definitions(bench_fast_track PRIVATE BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
