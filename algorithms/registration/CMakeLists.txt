@@ -14,7 +14,7 @@ set_source_files_properties(pcl_stages.cpp PROPERTIES COMPILE_OPTIONS -Wno-array
 # Open3D is found in the top-level CMakeLists.txt, so its imported target is visible everywhere.
 find_package(OpenMP REQUIRED)
 target_sources(bathbench_registration PRIVATE
-  fast_track_map.cpp fast_track_icp.cpp fast_track.cpp regional.cpp
+  fast_track_map.cpp fast_track_icp.cpp fast_track_model.cpp fast_track.cpp regional.cpp
   pcl_p2plane.cpp pcl_gicp.cpp pcl_ndt.cpp
   o3d_common.cpp o3d_ransac_icp.cpp o3d_fgr_icp.cpp o3d_p2plane.cpp)
 # exec (issue 18 item 3): a user's command per registration, the clouds exchanged as PCD files.

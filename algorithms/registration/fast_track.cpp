@@ -5,9 +5,12 @@
 // coarse levels from several starts: the guess, the guess moved onto the target's centroid, and
 // a principal-axes alignment) runs only when that fit is poor. Single-threaded, deterministic.
 #include <Eigen/Eigenvalues>
+#include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "algorithms/registration/fast_track_icp.hpp"
+#include "algorithms/registration/fast_track_model.hpp"
 #include "algorithms/registration/registry.hpp"
 #include "algorithms/registration/stopwatch.hpp"
 
@@ -36,6 +39,13 @@ struct FastTrackSettings {
   /// shorter than this (and turns shorter than this / 0.1 m) at the iteration cap count as
   /// converged.
   double settled_step_m = 1e-4;
+  /// Keep a keyframe model across calls (fast_track_model.hpp): a call whose source was the
+  /// last target registers onto the keyframe, so a track does not drift.
+  bool model = true;
+  int track_points = 2000;  ///< voxels the warm fine levels use onto the keyframe (0 = all)
+  double keyframe_min_overlap = 0.6;      ///< a frame with less overlap becomes the keyframe...
+  double keyframe_max_rotation_deg = 15;  ///< [deg] ...or one turned more from it...
+  double keyframe_max_move_m = 0.05;      ///< [m] ...or one whose keyframe centroid moved more
 };
 
 Points finite_points(const Cloud& cloud, const char* role, int stride = 1) {
@@ -103,6 +113,13 @@ Eigen::Isometry3d principal_axes_start(const Points& source, const VoxelPlaneMap
   return T;
 }
 
+// Back onto SO(3): a guess made of the protocol's steps and the model's poses is a product of
+// inverses taken as transposes, whose departure from orthonormal doubles every frame.
+Eigen::Isometry3d rigid(Eigen::Isometry3d T) {
+  T.linear() = Eigen::Quaterniond(T.linear()).normalized().toRotationMatrix();
+  return T;
+}
+
 Eigen::Isometry3d centroid_start(const Points& source, const VoxelPlaneMap& map,
                                  const Eigen::Isometry3d& guess) {
   Eigen::Vector3d cs;
@@ -137,6 +154,9 @@ class FastTrackBackend final : public Backend {
                "a cell with fewer has no plane");
     table_.add("planarity", &s_.map.planarity, "", {0.0, 1.0},
                "a cell's plane needs lambda_min <= planarity * lambda_mid");
+    table_.add("cell_mean", &s_.map.cell_mean,
+               "finest planes through the cell's own mean (else its 3x3x3 block's, which lies "
+               "off a curved back by the block's sag)");
     table_.add("max_iterations", &s_.icp.max_iterations, "", {1, 10000},
                "Gauss-Newton steps per level");
     table_.add("kernel_fraction", &s_.icp.kernel_fraction, "", {1e-3, 10.0},
@@ -167,6 +187,21 @@ class FastTrackBackend final : public Backend {
                "the skip needs at least this share of source inliers");
     table_.add("track_max_fitness_m", &s_.track_max_fitness_m, "m", {0.0, 1.0},
                "the skip needs a fitness of at most this");
+    table_.add("model", &s_.model,
+               "keep a keyframe model: a call whose source is a target given before registers "
+               "the new target onto the keyframe (no drift along a track); false: every call "
+               "alone, as a pair");
+    table_.add("track_points", &s_.track_points, "", {0, 10000000},
+               "target voxels (a regular stride) the warm fine levels fit onto the keyframe; "
+               "0 = all");
+    table_.add("keyframe_min_overlap", &s_.keyframe_min_overlap, "", {0.0, 1.0},
+               "a converged frame whose inlier share on the keyframe is below this becomes the "
+               "keyframe");
+    table_.add("keyframe_max_rotation_deg", &s_.keyframe_max_rotation_deg, "deg", {0.0, 180.0},
+               "a converged frame turned more than this from the keyframe becomes the keyframe");
+    table_.add("keyframe_max_move_m", &s_.keyframe_max_move_m, "m", {0.0, 5.0},
+               "a converged frame that moved the keyframe's centroid more than this becomes the "
+               "keyframe");
   }
   std::string name() const override { return "fast_track"; }
   std::string label() const override { return "fast_track (ours)"; }
@@ -180,63 +215,120 @@ class FastTrackBackend final : public Backend {
 
   RegistrationResult align_impl(const Cloud& source, const Cloud& target,
                                 const Eigen::Isometry3d& T_guess) override {
+    if (s_.track_levels < 1 || s_.target_stride < 1) {
+      throw std::invalid_argument("fast_track: track_levels and target_stride must be >= 1");
+    }
+    const Eigen::Isometry3d* known = s_.model ? model_.pose_of(source) : nullptr;
+    if (known != nullptr) return continue_track(*known, target, T_guess);
+    model_.clear();  // a fresh pair: nothing of an earlier sequence may leak into it
     Stopwatch total;
     Stopwatch watch;
     RegistrationResult result;
     const Points src_all = finite_points(source, "source");
-    if (s_.track_levels < 1 || s_.target_stride < 1) {
-      throw std::invalid_argument("fast_track: track_levels and target_stride must be >= 1");
-    }
     const Points tgt = finite_points(target, "target", s_.target_stride);
     const Points src = voxel_centroids(src_all, s_.source_voxel_m);
     result.stages.downsample_s = watch.lap();
-    const VoxelPlaneMap map(tgt, target.sensor_origin, s_.map);
+    auto map = std::make_unique<VoxelPlaneMap>(tgt, target.sensor_origin, s_.map);
     result.stages.normals_s = watch.lap();
     result.n_source = static_cast<int>(src.size());
     result.n_target = static_cast<int>(tgt.size());
-    const int finest_coarse = map.levels() > 1 ? 1 : 0;
-
-    Eigen::Isometry3d start = T_guess;
-    bool skipped = false;
-    if (s_.track_skip_coarse && !T_guess.isApprox(Eigen::Isometry3d::Identity())) {
-      const int top = std::min(s_.track_levels, map.levels()) - 1;
-      const auto quick = plane_icp(src, map, top, 0, T_guess, s_.icp);
-      const PlaneFit fit = evaluate_fit(src, map, 0, quick.T_target_source, s_.inlier_m);
-      result.stages.fine_s = watch.lap();
-      if (settled(quick) && fit.overlap >= s_.track_min_overlap &&
-          fit.rmse_m <= s_.track_max_fitness_m) {
-        skipped = true;
-        finish(result, quick, fit);
-      }
-    }
-    if (!skipped) {
-      const Points coarse_src = strided(src, s_.coarse_points);
-      std::vector<Eigen::Isometry3d> starts = {T_guess};
-      if (s_.global_step) {
-        starts.push_back(centroid_start(src, map, T_guess));
-        starts.push_back(principal_axes_start(src, map, T_guess));
-      }
-      double best_score = -1e300;
-      for (const auto& candidate : starts) {
-        const auto coarse =
-            plane_icp(coarse_src, map, map.levels() - 1, finest_coarse, candidate, s_.icp);
-        const double score = score_of(coarse_src, map, coarse.T_target_source, s_.inlier_m);
-        if (score > best_score) {
-          best_score = score;
-          start = coarse.T_target_source;
-        }
-      }
-      result.stages.coarse_s = watch.lap();
-      const auto fine = plane_icp(src, map, 0, 0, start, s_.icp);
-      const PlaneFit fit = evaluate_fit(src, map, 0, fine.T_target_source, s_.inlier_m);
-      result.stages.fine_s += watch.lap();
-      finish(result, fine, fit);
+    const bool warm = s_.track_skip_coarse && !T_guess.isApprox(Eigen::Isometry3d::Identity());
+    PlaneFit fit;
+    const PlaneIcpResult icp = solve(src, src, *map, T_guess, warm, result, watch, fit);
+    finish(result, icp, fit);
+    if (s_.model) {  // the target becomes the keyframe of a sequence that may follow
+      model_.restart(std::move(map));
+      model_.remember(target, Eigen::Isometry3d::Identity());
     }
     result.stages.total_s = total.seconds();
     return result;
   }
 
  private:
+  // Registers `points` onto `map` from `guess`. With `warm` the fine levels alone run first, on
+  // `quick_points`, and their result stands when it fits well; otherwise the coarse stage
+  // (several starts, the coarse levels on a stride of `points`) and then every level's fine
+  // end on all `points`. `fit` is the returned pose's fit at the finest level.
+  PlaneIcpResult solve(const Points& quick_points, const Points& points, const VoxelPlaneMap& map,
+                       const Eigen::Isometry3d& guess, bool warm, RegistrationResult& result,
+                       Stopwatch& watch, PlaneFit& fit) const {
+    if (warm) {
+      const int top = std::min(s_.track_levels, map.levels()) - 1;
+      const auto quick = plane_icp(quick_points, map, top, 0, guess, s_.icp);
+      fit = evaluate_fit(quick_points, map, 0, quick.T_target_source, s_.inlier_m);
+      result.stages.fine_s = watch.lap();
+      if (settled(quick) && fit.overlap >= s_.track_min_overlap &&
+          fit.rmse_m <= s_.track_max_fitness_m) {
+        return quick;
+      }
+    }
+    const int finest_coarse = map.levels() > 1 ? 1 : 0;
+    const Points coarse_points = strided(points, s_.coarse_points);
+    std::vector<Eigen::Isometry3d> starts = {guess};
+    if (s_.global_step) {
+      starts.push_back(centroid_start(points, map, guess));
+      starts.push_back(principal_axes_start(points, map, guess));
+    }
+    Eigen::Isometry3d start = guess;
+    double best_score = -1e300;
+    for (const auto& candidate : starts) {
+      const auto coarse =
+          plane_icp(coarse_points, map, map.levels() - 1, finest_coarse, candidate, s_.icp);
+      const double score = score_of(coarse_points, map, coarse.T_target_source, s_.inlier_m);
+      if (score > best_score) {
+        best_score = score;
+        start = coarse.T_target_source;
+      }
+    }
+    result.stages.coarse_s = watch.lap();
+    const auto fine = plane_icp(points, map, 0, 0, start, s_.icp);
+    fit = evaluate_fit(points, map, 0, fine.T_target_source, s_.inlier_m);
+    result.stages.fine_s += watch.lap();
+    return fine;
+  }
+
+  // A call whose source the model remembers (pose A_s = T_source_keyframe): the target's voxels
+  // are registered onto the keyframe's planes (T_keyframe_target, guess (T_guess A_s)^-1), and
+  // the step returned is A_t A_s^-1, so the protocol's chain of steps lands on A_t: each frame
+  // carries only its own error against the keyframe. The target becomes the keyframe when its
+  // overlap with it or its motion from it passes the keyframe_* settings.
+  RegistrationResult continue_track(const Eigen::Isometry3d& A_s, const Cloud& target,
+                                    const Eigen::Isometry3d& T_guess) {
+    Stopwatch total;
+    Stopwatch watch;
+    RegistrationResult result;
+    const Eigen::Isometry3d T_source_keyframe = A_s;  // the model's entry may go below
+    const Points tgt = finite_points(target, "target");
+    const Points moving = voxel_centroids(tgt, s_.source_voxel_m);
+    const Points quick = s_.track_points > 0 ? strided(moving, s_.track_points) : moving;
+    result.stages.downsample_s = watch.lap();
+    result.n_source = static_cast<int>(quick.size());
+    result.n_target = static_cast<int>(tgt.size());
+    const VoxelPlaneMap& keyframe = *model_.keyframe();
+    const Eigen::Isometry3d guess = rigid((T_guess * T_source_keyframe).inverse());
+    PlaneFit fit;
+    const PlaneIcpResult icp =
+        solve(quick, moving, keyframe, guess, s_.track_skip_coarse, result, watch, fit);
+    finish(result, icp, fit);
+    Eigen::Isometry3d A_t = rigid(icp.T_target_source.inverse());
+    result.T_target_source = rigid(A_t * T_source_keyframe.inverse());
+    const Eigen::Vector3d c = keyframe.centroid();
+    const double turned_deg = Eigen::AngleAxisd(A_t.linear()).angle() * 180.0 / M_PI;
+    const double moved_m = (A_t * c - c).norm();
+    if (result.converged &&
+        (fit.overlap < s_.keyframe_min_overlap || turned_deg > s_.keyframe_max_rotation_deg ||
+         moved_m > s_.keyframe_max_move_m)) {
+      const Points map_points =
+          s_.target_stride > 1 ? finite_points(target, "target", s_.target_stride) : tgt;
+      model_.rekey(std::make_unique<VoxelPlaneMap>(map_points, target.sensor_origin, s_.map), A_t);
+      A_t = Eigen::Isometry3d::Identity();
+      result.stages.normals_s = watch.lap();
+    }
+    model_.remember(target, A_t);
+    result.stages.total_s = total.seconds();
+    return result;
+  }
+
   bool settled(const PlaneIcpResult& icp) const {
     return icp.converged ||
            (icp.last_step_m < s_.settled_step_m && icp.last_step_rad < 10.0 * s_.settled_step_m);
@@ -253,6 +345,7 @@ class FastTrackBackend final : public Backend {
 
   FastTrackSettings s_;
   SettingsTable table_;
+  TrackModel model_;
 };
 
 }  // namespace

@@ -217,7 +217,7 @@ VoxelPlaneMap::VoxelPlaneMap(const Points& points, const Eigen::Vector3f& viewpo
       const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
       if (!(lambda(0) <= settings.planarity * lambda(1))) continue;
       PlaneCell cell;
-      cell.mean = ref + mean;
+      cell.mean = ref + (k == 0 && settings.cell_mean ? fine[i].mean() : mean);
       cell.normal = eig.eigenvectors().col(0).normalized();
       if (cell.normal.dot(view - cell.mean) < 0.0) cell.normal = -cell.normal;
       std::uint64_t s = slot_of(merged_keys[i], level.mask);

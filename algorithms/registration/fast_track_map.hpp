@@ -21,6 +21,9 @@ struct VoxelPlaneMapSettings {
   int levels = 3;          ///< level k has cells of cell_m * 2^k
   int min_points = 6;      ///< a cell with fewer points has no plane
   double planarity = 0.3;  ///< a cell's plane needs lambda_min <= planarity * lambda_mid
+  /// Finest level: the plane passes through the cell's own points' mean (true) or through the
+  /// mean of its 3 x 3 x 3 block (false), which lies off a curved surface by the block's sag.
+  bool cell_mean = false;
 };
 
 class VoxelPlaneMap {

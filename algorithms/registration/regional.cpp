@@ -40,6 +40,9 @@ double smoothstep(double x) {  // 0 below -1, 1 above 1, C1 in between
 class RegionalBackend final : public Backend, public LocalMotion {
  public:
   RegionalBackend() : global_(make_fast_track_backend()) {
+    // Each call alone, as before fast_track had its keyframe model (issue 15): regional's
+    // global estimate stays the frame-to-frame one it was measured with.
+    global_->settings().set("model", "false");
     s_.icp.prior_weight = 0.01;  // measured: 0.1 holds the quadrants too close to the global fit
     table_.add("source_voxel_m", &s_.source_voxel_m, "m", {1e-3, 1.0},
                "source voxel edge of the regions");

@@ -3,11 +3,13 @@
 // (frames 1 and 2; ~27k back points each). Each stage is timed alone on the inputs the tracker
 // gives it: the finite-point copy, the 6 mm source voxels, the plane map of the target, the
 // warm-started fine solve (guess = the frame 0 -> 1 increment, the track protocol's
-// constant-velocity guess) and the fitness check; then whole align() calls. CPU time, one
+// constant-velocity guess) and the fitness check; then whole align() calls, v1's way (a pair)
+// and v2's (BM_TrackFrame: a track continuing onto the keyframe model). CPU time, one
 // thread; not run by ctest:
 //   build/bin/bench_fast_track --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "algorithms/registration/fast_track_icp.hpp"
@@ -18,14 +20,14 @@ namespace bathbench {
 namespace {
 
 struct Fixture {
-  std::vector<Cloud> back;  // frames 0..3
+  std::vector<Cloud> back;  // frames 0..11
   Points source_down;       // frame 1, 6 mm centroids
   Eigen::Isometry3d guess;  // frame 0 -> 1 increment
 
   Fixture() {
     const auto seq = make_synthetic_sequence(
         std::string(BATHBENCH_SOURCE_DIR) + "/scenarios/postures/tilt.json", {"subject=s1"});
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < 12; ++i) {
       const PointTable t = seq->frame(i);
       Cloud c;
       c.sensor_origin = t.sensor_origin;
@@ -117,6 +119,53 @@ void BM_AlignCold(benchmark::State& state) {
   counters(state);
 }
 
+// v2's tracking frame: frame k-1 onto k for k = 2..11 from the last step, the keyframe model
+// continuing (the fresh frame 0 -> 1 call that starts each pass is not timed). The counters are
+// the mean wall ms of the backend's own stages per frame.
+void BM_TrackFrame(benchmark::State& state) {
+  const auto& f = fixture();
+  auto backend = make_backend("fast_track");
+  if (const char* e = std::getenv("FT_SET")) {
+    std::string all = e;
+    for (std::size_t a = 0, b; a < all.size(); a = b + 1) {
+      b = all.find(',', a);
+      if (b == std::string::npos) b = all.size();
+      backend->settings().set_assignment(all.substr(a, b - a));
+    }
+  }
+  Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
+  int iterations = 0;
+  std::size_t k = f.back.size();
+  StageTimes sum;
+  int keyframes = 0;
+  for (auto _ : state) {
+    if (k == f.back.size()) {
+      state.PauseTiming();
+      step = backend->align(f.back[0], f.back[1], Eigen::Isometry3d::Identity()).T_target_source;
+      k = 2;
+      state.ResumeTiming();
+    }
+    const RegistrationResult r = backend->align(f.back[k - 1], f.back[k], step);
+    step = r.T_target_source;
+    sum.downsample_s += r.stages.downsample_s;
+    sum.normals_s += r.stages.normals_s;
+    sum.coarse_s += r.stages.coarse_s;
+    sum.fine_s += r.stages.fine_s;
+    sum.total_s += r.stages.total_s;
+    keyframes += r.stages.normals_s > 0.0;
+    iterations += r.iterations;
+    ++k;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["downsample_ms"] = 1e3 * sum.downsample_s / n;
+  state.counters["keyframe_map_ms"] = 1e3 * sum.normals_s / n;
+  state.counters["coarse_ms"] = 1e3 * sum.coarse_s / n;
+  state.counters["solve_check_ms"] = 1e3 * sum.fine_s / n;
+  state.counters["align_impl_ms"] = 1e3 * sum.total_s / n;
+  state.counters["keyframe_share"] = keyframes / n;
+  state.counters["iterations"] = iterations / n;
+}
+
 }  // namespace
 }  // namespace bathbench
 
@@ -127,5 +176,7 @@ BENCHMARK(bathbench::BM_SolveWarm)->Unit(benchmark::kMillisecond)->MeasureProces
 BENCHMARK(bathbench::BM_Check)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK(bathbench::BM_AlignWarm)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK(bathbench::BM_AlignCold)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+BENCHMARK(bathbench::BM_TrackFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 BENCHMARK_MAIN();

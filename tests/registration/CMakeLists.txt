@@ -29,3 +29,14 @@ endforeach()
 bathbench_test(test_registration_exec SOURCES test_exec.cpp LIBS bathbench_registration bathbench_patch)
 target_compile_definitions(test_registration_exec PRIVATE
                            BATHBENCH_PYTHON_OPEN3D="${BATHBENCH_PYTHON_OPEN3D}")
+# Issue 15 item 2: fast_track v2's hard inputs (a hang is caught by the timeout: each case takes
+# well under a second) and its keyframe model.
+if(TARGET bathbench_sequence)
+  add_executable(test_registration_fast_track test_fast_track.cpp)
+  target_link_libraries(test_registration_fast_track PRIVATE bathbench_registration bathbench_patch
+                        bathbench_sequence GTest::gtest GTest::gtest_main bathbench_warnings)
+  target_compile_definitions(test_registration_fast_track PRIVATE
+                             BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_registration_fast_track DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS test_registration_fast_track TIMEOUT 60)
+endif()
