@@ -18,6 +18,7 @@ namespace bathbench {
 namespace {
 
 constexpr std::size_t kMinPoints = 30;
+constexpr double kLeverArm_m = 0.2;  ///< [m] half a back: turns a rotation into a distance
 
 struct FastTrackSettings {
   /// [m] source voxel edge. 6 mm keeps ~5k of a 40 x 50 cm back and averages its noise.
@@ -46,6 +47,12 @@ struct FastTrackSettings {
   double keyframe_min_overlap = 0.6;      ///< a frame with less overlap becomes the keyframe...
   double keyframe_max_rotation_deg = 15;  ///< [deg] ...or one turned more from it...
   double keyframe_max_move_m = 0.05;      ///< [m] ...or one whose keyframe centroid moved more
+  /// Onto the keyframe from the model's guess: the finest level alone (the guess is within a
+  /// few mm), a wide kernel (2 x the cell: a deforming back's residuals are signal, not
+  /// outliers, for the best rigid fit) and a 0.05 mm stop (a tenth of the accuracy target).
+  int keyframe_levels = 1;
+  double keyframe_kernel_fraction = 2.0;
+  double keyframe_epsilon_m = 5e-5;
 };
 
 Points finite_points(const Cloud& cloud, const char* role, int stride = 1) {
@@ -202,6 +209,13 @@ class FastTrackBackend final : public Backend {
     table_.add("keyframe_max_move_m", &s_.keyframe_max_move_m, "m", {0.0, 5.0},
                "a converged frame that moved the keyframe's centroid more than this becomes the "
                "keyframe");
+    table_.add("keyframe_levels", &s_.keyframe_levels, "", {1, 8},
+               "levels (finest first) of the warm fit onto the keyframe");
+    table_.add("keyframe_kernel_fraction", &s_.keyframe_kernel_fraction, "", {1e-3, 10.0},
+               "Geman-McClure scale of the warm fit onto the keyframe, a fraction of the cell");
+    table_.add("keyframe_epsilon_m", &s_.keyframe_epsilon_m, "m", {0.0, 0.1},
+               "the warm fit onto the keyframe stops when a step moves less than this (and "
+               "turns less than this / 0.2 m)");
   }
   std::string name() const override { return "fast_track"; }
   std::string label() const override { return "fast_track (ours)"; }
@@ -234,7 +248,8 @@ class FastTrackBackend final : public Backend {
     result.n_target = static_cast<int>(tgt.size());
     const bool warm = s_.track_skip_coarse && !T_guess.isApprox(Eigen::Isometry3d::Identity());
     PlaneFit fit;
-    const PlaneIcpResult icp = solve(src, src, *map, T_guess, warm, result, watch, fit);
+    const PlaneIcpResult icp =
+        solve(src, src, *map, T_guess, warm, s_.track_levels, s_.icp, result, watch, fit);
     finish(result, icp, fit);
     if (s_.model) {  // the target becomes the keyframe of a sequence that may follow
       model_.restart(std::move(map));
@@ -250,11 +265,12 @@ class FastTrackBackend final : public Backend {
   // (several starts, the coarse levels on a stride of `points`) and then every level's fine
   // end on all `points`. `fit` is the returned pose's fit at the finest level.
   PlaneIcpResult solve(const Points& quick_points, const Points& points, const VoxelPlaneMap& map,
-                       const Eigen::Isometry3d& guess, bool warm, RegistrationResult& result,
+                       const Eigen::Isometry3d& guess, bool warm, int quick_levels,
+                       const PlaneIcpSettings& quick_icp, RegistrationResult& result,
                        Stopwatch& watch, PlaneFit& fit) const {
     if (warm) {
-      const int top = std::min(s_.track_levels, map.levels()) - 1;
-      const auto quick = plane_icp(quick_points, map, top, 0, guess, s_.icp);
+      const int top = std::min(quick_levels, map.levels()) - 1;
+      const auto quick = plane_icp(quick_points, map, top, 0, guess, quick_icp);
       fit = evaluate_fit(quick_points, map, 0, quick.T_target_source, s_.inlier_m);
       result.stages.fine_s = watch.lap();
       if (settled(quick) && fit.overlap >= s_.track_min_overlap &&
@@ -307,8 +323,12 @@ class FastTrackBackend final : public Backend {
     const VoxelPlaneMap& keyframe = *model_.keyframe();
     const Eigen::Isometry3d guess = rigid((T_guess * T_source_keyframe).inverse());
     PlaneFit fit;
-    const PlaneIcpResult icp =
-        solve(quick, moving, keyframe, guess, s_.track_skip_coarse, result, watch, fit);
+    PlaneIcpSettings quick_icp = s_.icp;
+    quick_icp.kernel_fraction = s_.keyframe_kernel_fraction;
+    quick_icp.translation_epsilon_m = s_.keyframe_epsilon_m;
+    quick_icp.rotation_epsilon_rad = s_.keyframe_epsilon_m / kLeverArm_m;
+    const PlaneIcpResult icp = solve(quick, moving, keyframe, guess, s_.track_skip_coarse,
+                                     s_.keyframe_levels, quick_icp, result, watch, fit);
     finish(result, icp, fit);
     Eigen::Isometry3d A_t = rigid(icp.T_target_source.inverse());
     result.T_target_source = rigid(A_t * T_source_keyframe.inverse());
