@@ -267,7 +267,7 @@ class FastTrackBackend final : public Backend {
   PlaneIcpResult solve(const Points& quick_points, const Points& points, const VoxelPlaneMap& map,
                        const Eigen::Isometry3d& guess, bool warm, int quick_levels,
                        const PlaneIcpSettings& quick_icp, RegistrationResult& result,
-                       Stopwatch& watch, PlaneFit& fit) const {
+                       Stopwatch& watch, PlaneFit& fit, bool* coarse_ran = nullptr) const {
     if (warm) {
       const int top = std::min(quick_levels, map.levels()) - 1;
       const auto quick = plane_icp(quick_points, map, top, 0, guess, quick_icp);
@@ -278,6 +278,7 @@ class FastTrackBackend final : public Backend {
         return quick;
       }
     }
+    if (coarse_ran != nullptr) *coarse_ran = true;
     const int finest_coarse = map.levels() > 1 ? 1 : 0;
     const Points coarse_points = strided(points, s_.coarse_points);
     std::vector<Eigen::Isometry3d> starts = {guess};
@@ -306,8 +307,9 @@ class FastTrackBackend final : public Backend {
   // A call whose source the model remembers (pose A_s = T_source_keyframe): the target's voxels
   // are registered onto the keyframe's planes (T_keyframe_target, guess (T_guess A_s)^-1), and
   // the step returned is A_t A_s^-1, so the protocol's chain of steps lands on A_t: each frame
-  // carries only its own error against the keyframe. The target becomes the keyframe when its
-  // overlap with it or its motion from it passes the keyframe_* settings.
+  // carries only its own error against the keyframe. The target becomes the keyframe when the
+  // coarse stage was needed, or its overlap with it or its motion from it passes the keyframe_*
+  // settings.
   RegistrationResult continue_track(const Eigen::Isometry3d& A_s, const Cloud& target,
                                     const Eigen::Isometry3d& T_guess) {
     Stopwatch total;
@@ -327,17 +329,21 @@ class FastTrackBackend final : public Backend {
     quick_icp.kernel_fraction = s_.keyframe_kernel_fraction;
     quick_icp.translation_epsilon_m = s_.keyframe_epsilon_m;
     quick_icp.rotation_epsilon_rad = s_.keyframe_epsilon_m / kLeverArm_m;
-    const PlaneIcpResult icp = solve(quick, moving, keyframe, guess, s_.track_skip_coarse,
-                                     s_.keyframe_levels, quick_icp, result, watch, fit);
+    bool coarse_ran = false;
+    const PlaneIcpResult icp =
+        solve(quick, moving, keyframe, guess, s_.track_skip_coarse, s_.keyframe_levels, quick_icp,
+              result, watch, fit, &coarse_ran);
     finish(result, icp, fit);
     Eigen::Isometry3d A_t = rigid(icp.T_target_source.inverse());
     result.T_target_source = rigid(A_t * T_source_keyframe.inverse());
     const Eigen::Vector3d c = keyframe.centroid();
     const double turned_deg = Eigen::AngleAxisd(A_t.linear()).angle() * 180.0 / M_PI;
     const double moved_m = (A_t * c - c).norm();
+    // A frame the warm fit could not place alone (the back has changed shape too much since the
+    // keyframe) becomes the keyframe too: the next frames then take the warm path again.
     if (result.converged &&
-        (fit.overlap < s_.keyframe_min_overlap || turned_deg > s_.keyframe_max_rotation_deg ||
-         moved_m > s_.keyframe_max_move_m)) {
+        (coarse_ran || fit.overlap < s_.keyframe_min_overlap ||
+         turned_deg > s_.keyframe_max_rotation_deg || moved_m > s_.keyframe_max_move_m)) {
       const Points map_points =
           s_.target_stride > 1 ? finite_points(target, "target", s_.target_stride) : tgt;
       model_.rekey(std::make_unique<VoxelPlaneMap>(map_points, target.sensor_origin, s_.map), A_t);
