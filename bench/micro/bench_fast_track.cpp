@@ -7,6 +7,7 @@
 // and v2's (BM_TrackFrame: a track continuing onto the keyframe model). CPU time, one
 // thread; not run by ctest:
 //   build/bin/bench_fast_track --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// FT_SET=key=value,key=value sets fast_track settings for BM_TrackFrame (e.g. keyframe_levels=2).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
