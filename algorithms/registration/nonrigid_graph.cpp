@@ -89,6 +89,9 @@ class NonrigidGraphBackend final : public Backend, public LocalMotion {
     if (!rigid_ || rigid_name_ != s_.rigid) {
       rigid_ = make_backend(s_.rigid);
       rigid_name_ = s_.rigid;
+      // Each call alone, as reports/nonrigid measured it: fast_track's keyframe model (issue 15)
+      // came after that run; with it on, the start would change between frames of a track.
+      if (s_.rigid == "fast_track") rigid_->settings().set("model", "false");
     }
     RegistrationResult result = rigid_->align(source, target, T_guess);
     // A rigid fit that stopped at its iteration cap on a bending back is still a start; only a

@@ -33,3 +33,10 @@ endif()
 add_executable(bench_nonrigid bench_nonrigid.cpp)
 target_link_libraries(bench_nonrigid PRIVATE bathbench_registration bathbench_patch
                                              benchmark::benchmark bathbench_warnings)
+# fast_track per stage (issue 15 item 2) on full-resolution synthetic tilt frames.
+if(TARGET bathbench_sequence)
+  add_executable(bench_fast_track bench_fast_track.cpp)
+  target_link_libraries(bench_fast_track PRIVATE bathbench_registration bathbench_sequence
+                                                 benchmark::benchmark bathbench_warnings)
+  target_compile_definitions(bench_fast_track PRIVATE BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
