@@ -10,6 +10,7 @@
 #include "algorithms/pipeline/scene_pipeline.hpp"
 #include "algorithms/registration/regional.hpp"
 #include "bench/harness/error_histogram.hpp"
+#include "bench/harness/flag_score.hpp"
 #include "bench/harness/metrics.hpp"
 #include "bench/harness/session_figures.hpp"
 
@@ -25,7 +26,8 @@ struct Estimate {
   std::vector<PathPoint> path;                                // camera frame
   Eigen::Isometry3d T_total = Eigen::Isometry3d::Identity();  // T_{frame,0}
   double ready_s = 0.0;
-  int frame = 0;  // the frame it was registered on
+  int frame = 0;         // the frame it was registered on
+  bool flagged = false;  // the method refused that registration (the path stayed where it was)
   /// With a local motion (issue 19): frame 0's skin points (the truth's s_k) where the chained
   /// local motions put them; empty for a rigid backend, which T_total moves.
   Vectors tracked_truth;
@@ -132,7 +134,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
       anchor_on_mesh(mesh0, positions_of(preset_camera), s.anchor_max_distance_m);
   DynamicPath dynamic(c.backend, s.dynamic, preset_camera, back0.back_camera);
   const double t0 = time_of(0);
-  Estimate in_use{preset_camera, Eigen::Isometry3d::Identity(), t0, 0, {}};
+  Estimate in_use{preset_camera, Eigen::Isometry3d::Identity(), t0, 0, false, {}};
   std::optional<Estimate> pending;  // realtime: registered, not yet done
   // Issue 19: a local motion is scored by where it puts frame 0's skin points, chained as the
   // dynamic path chains the path (the truth's s_k are the same points in every frame's truth).
@@ -142,6 +144,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
 
   PathSums sums;
   ErrorHistogram points;  // every scored frame x path point
+  FlagScore flag_score;
   std::vector<double> latencies, wall_latencies, lags;
   json flagged_frames = json::array();
   json times = json::array(), rmse = json::array(), normal_max = json::array(),
@@ -203,7 +206,11 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
         for (const auto& p : from) to.push_back(local->move(p));
         tracked = std::move(to);
       }
-      Estimate e{dynamic.path(), dynamic.T_total(), t + (realtime ? cpu : 0.0), j,
+      Estimate e{dynamic.path(),
+                 dynamic.T_total(),
+                 t + (realtime ? cpu : 0.0),
+                 j,
+                 !update.moved,
                  tracked ? *tracked : Vectors{}};
       if (realtime) {
         pending = std::move(e);
@@ -232,6 +239,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
       worst_mm = frame_mm;
     }
     if (err.n_within < err.n_points) ++frames_out;
+    flag_score.add(err.n_within < err.n_points, in_use.flagged);
     last_gt_mm = gt_m * 1e3;
     last_gap_mm = (gt_m - floor_m) * 1e3;
     times.push_back(rounded(t, 1e-4));
@@ -276,6 +284,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
   record["lag_median_s"] = median(lags);
   record["lag_max_s"] = percentile(lags, 1.0);
   record["flagged_frames"] = flagged_frames;
+  flag_score.write(record);
   record["point_error_histogram"] = points.to_json();
   record["frame_time_s"] = times;
   record["frame_path_rmse_mm"] = rmse;

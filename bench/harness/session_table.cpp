@@ -16,6 +16,13 @@ using nlohmann::json;
 
 using Group = std::tuple<std::string, std::string, std::string>;  // session, subject, onto
 
+// The longest recovery after a flag; "never" when the last flag was not recovered from, "–"
+// without flags (or a record from before issue 15's flag score).
+std::string recovery(const json& r) {
+  if (json_number(r, "flags_unrecovered") > 0) return "never";
+  return fixed(json_number(r, "recovery_frames_max"), 0);
+}
+
 }  // namespace
 
 Table session_table(const json& results) {
@@ -47,20 +54,28 @@ Table session_table(const json& results) {
         "stride-th frame registered as it arrives; `realtime`: frames arriving while the "
         "backend is busy are missed (its latency is the process CPU time of preprocessing, "
         "segmentation, registration and the path update per registered frame; the D455 "
-        "gives a frame every 33 ms). `vs static` is the gain in within-tolerance share over "
+        "gives a frame every 33 ms). `flags caught` is the share of the out-of-tolerance frames "
+        "whose estimate the "
+        "method itself flagged (refused), `false alarms` the share of the frames within tolerance "
+        "it flagged, `recovery` the most frames from a flag until the path is back within "
+        "tolerance on an unflagged estimate (`never`: not by the session's end). `vs static` is "
+        "the gain in within-tolerance share over "
         "the path that never moves (`identity`, the same on every clock), in percentage "
         "points. `rigid_oracle` moves the path by the best rigid transform of the skin.\n\n"
      << meta_line(results) << "\n\n"
      << "| session | subject | registers onto | clock | backend | within tolerance (%) | vs "
         "static (pp) | time out of tolerance (s) | worst frame RMSE (mm) | normal RMSE (mm) | "
         "tangential RMSE (mm) | drift (mm) | registered / missed | stride | latency median / "
-        "p99 / max (ms) | lag median / max (s) | flagged | status |\n"
-        "|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+        "p99 / max (ms) | lag median / max (s) | flagged | flags caught (%) | false alarms (%) | "
+        "recovery (frames) | status |\n"
+        "|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:"
+        "|"
+        "---:|---|\n";
   csv << "session,subject,registers_onto,clock,variant,backend,baseline,within_tolerance,"
          "vs_static_pp,time_out_of_tolerance_s,worst_frame_path_rmse_mm,path_normal_rmse_mm,"
          "path_tangential_rmse_mm,drift_mm,frames_scored,frames_registered,frames_missed,stride,"
          "latency_median_s,latency_p99_s,latency_max_s,lag_median_s,lag_max_s,frames_flagged,"
-         "status\n";
+         "flag_recall,false_alarm_rate,recovery_frames_max,flags_unrecovered,status\n";
   for (const Group& g : groups) {
     const json* still = static_path.count(g) ? static_path.at(g) : nullptr;
     const double still_within = still != nullptr ? json_number(*still, "within_tolerance") : NAN;
@@ -95,8 +110,10 @@ Table session_table(const json& results) {
            << fixed(1e3 * json_number(*r, "latency_max_s"), 1) << " | "
            << fixed(json_number(*r, "lag_median_s"), 3) << " / "
            << fixed(json_number(*r, "lag_max_s"), 3) << " | "
-           << fixed(json_number(*r, "frames_flagged"), 0) << " | " << json_text(*r, "status")
-           << " |\n";
+           << fixed(json_number(*r, "frames_flagged"), 0) << " | "
+           << fixed(100.0 * json_number(*r, "flag_recall"), 1) << " | "
+           << fixed(100.0 * json_number(*r, "false_alarm_rate"), 1) << " | " << recovery(*r)
+           << " | " << json_text(*r, "status") << " |\n";
         csv << std::get<0>(g) << "," << std::get<1>(g) << ",\"" << std::get<2>(g) << "\","
             << (is_still ? "any" : clock) << "," << variant << "," << json_text(*r, "backend")
             << "," << (r->value("baseline", false) ? "true" : "false") << "," << csv_number(within)
@@ -105,7 +122,8 @@ Table session_table(const json& results) {
              {"time_out_of_tolerance_s", "worst_frame_path_rmse_mm", "path_normal_rmse_mm",
               "path_tangential_rmse_mm", "drift_mm", "frames_scored", "frames_registered",
               "frames_missed", "stride", "latency_median_s", "latency_p99_s", "latency_max_s",
-              "lag_median_s", "lag_max_s", "frames_flagged"}) {
+              "lag_median_s", "lag_max_s", "frames_flagged", "flag_recall", "false_alarm_rate",
+              "recovery_frames_max", "flags_unrecovered"}) {
           csv << "," << csv_number(json_number(*r, key));
         }
         csv << ",\"" << json_text(*r, "status") << "\"\n";

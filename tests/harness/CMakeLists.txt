@@ -2,6 +2,7 @@
 if(TARGET bathbench_harness)
   bathbench_test(test_harness_metrics SOURCES test_metrics.cpp LIBS bathbench_harness)
   bathbench_test(test_harness_tables SOURCES test_tables.cpp LIBS bathbench_harness)
+  bathbench_test(test_harness_flag_score SOURCES test_flag_score.cpp LIBS bathbench_harness)
   bathbench_test(test_harness_out_dir SOURCES test_out_dir.cpp LIBS bathbench_harness)
   if(TARGET bathbench_registration AND TARGET bathbench_sequence)
     bathbench_test(test_harness_suite SOURCES test_suite.cpp LIBS bathbench_harness)

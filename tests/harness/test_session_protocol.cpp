@@ -121,10 +121,11 @@ TEST(SessionProtocol, ScoresEveryFrameBesideTheBaselinesOnBothClocks) {
   EXPECT_EQ(figures, 5);
 }
 
-// Identity after spending `cpu_s` of CPU time: a registration that takes that long.
+// Identity after spending `cpu_s` of CPU time: a registration that takes that long (and, with
+// `refuse`, one the backend itself flags as failed).
 class BusyBackend : public Backend {
  public:
-  explicit BusyBackend(double cpu_s) : cpu_s_(cpu_s) {}
+  explicit BusyBackend(double cpu_s, bool refuse = false) : cpu_s_(cpu_s), refuse_(refuse) {}
   std::string name() const override { return "busy"; }
   std::string label() const override { return "busy"; }
   std::string description() const override { return "test"; }
@@ -138,19 +139,21 @@ class BusyBackend : public Backend {
     while (process_cpu_s() < until) sink = sink + 1.0;
     RegistrationResult r;
     r.T_target_source = T_guess;
-    r.converged = true;
-    r.status = "ok";
+    r.converged = !refuse_;
+    r.status = refuse_ ? "refused" : "ok";
     r.n_source = static_cast<int>(source.points.size());
     r.n_target = static_cast<int>(target.points.size());
     return r;
   }
   bool keeps_guess_by_design() const override { return true; }
   double cpu_s_;
+  bool refuse_;
   SettingsTable settings_;
 };
 
-json run_busy_on(const SequenceSource& sequence, const Suite& suite, double cpu_s) {
-  BusyBackend backend(cpu_s);
+json run_busy_on(const SequenceSource& sequence, const Suite& suite, double cpu_s,
+                 bool refuse = false) {
+  BusyBackend backend(cpu_s, refuse);
   const ProtocolContext c{sequence,
                           backend,
                           suite,
@@ -167,8 +170,57 @@ json run_busy_on(const SequenceSource& sequence, const Suite& suite, double cpu_
   return records.empty() ? json() : json(records);
 }
 
-json run_busy(const Suite& suite, double cpu_s) {
-  return run_busy_on(*make_synthetic_sequence(session_file()), suite, cpu_s);
+json run_busy(const Suite& suite, double cpu_s, bool refuse = false) {
+  return run_busy_on(*make_synthetic_sequence(session_file()), suite, cpu_s, refuse);
+}
+
+// Issue 15's failure awareness, on the ideal clock where every frame is scored with its own
+// registration: the flagged frames split into those out of tolerance and those within it.
+void expect_flags_add_up(const json& r) {
+  const int flagged = r.at("frames_flagged");
+  EXPECT_EQ(r.at("frames_out_flagged").get<int>() + r.at("frames_within_flagged").get<int>(),
+            flagged);
+  const int out = r.at("frames_out_of_tolerance");
+  const int within = r.at("frames_scored").get<int>() - out;
+  if (out > 0) {
+    EXPECT_DOUBLE_EQ(r.at("flag_recall").get<double>(),
+                     r.at("frames_out_flagged").get<double>() / out);
+  } else {
+    EXPECT_TRUE(r.at("flag_recall").is_null());
+  }
+  if (within > 0) {
+    EXPECT_DOUBLE_EQ(r.at("false_alarm_rate").get<double>(),
+                     r.at("frames_within_flagged").get<double>() / within);
+  }
+}
+
+TEST(SessionProtocol, AMethodThatRefusesEveryFrameFlagsThemAllAndNeverRecovers) {
+  const json r = run_busy(session_suite(R"({"clocks": ["ideal"]})", R"(["icp"])", "[]"), 0.0, true);
+  ASSERT_TRUE(r.is_array());
+  expect_consistent(r[0]);
+  expect_flags_add_up(r[0]);
+  EXPECT_EQ(r[0].at("frames_flagged"), r[0].at("frames_scored"));
+  EXPECT_EQ(r[0].at("flag_episodes"), 1);
+  EXPECT_EQ(r[0].at("flags_unrecovered"), 1);
+  EXPECT_TRUE(r[0].at("recovery_frames_max").is_null());
+  // The static path it keeps is within tolerance on some frames: each of those a false alarm.
+  if (r[0].at("frames_out_of_tolerance").get<int>() < r[0].at("frames_scored").get<int>()) {
+    EXPECT_DOUBLE_EQ(r[0].at("false_alarm_rate").get<double>(), 1.0);
+  }
+}
+
+TEST(SessionProtocol, AMethodThatAcceptsEveryFrameRaisesNoFlag) {
+  const json r = run_busy(session_suite(R"({"clocks": ["ideal"]})", R"(["icp"])", "[]"), 0.0);
+  ASSERT_TRUE(r.is_array());
+  expect_flags_add_up(r[0]);
+  EXPECT_EQ(r[0].at("frames_flagged"), 0);
+  EXPECT_EQ(r[0].at("flag_episodes"), 0);
+  EXPECT_EQ(r[0].at("flags_unrecovered"), 0);
+  EXPECT_EQ(r[0].at("false_alarm_rate").is_null(),
+            r[0].at("frames_out_of_tolerance") == r[0].at("frames_scored"));
+  if (!r[0].at("false_alarm_rate").is_null()) {
+    EXPECT_EQ(r[0].at("false_alarm_rate").get<double>(), 0.0);
+  }
 }
 
 TEST(SessionProtocol, ABusyBackendMissesTheFramesThatArriveMeanwhile) {
