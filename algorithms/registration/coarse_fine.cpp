@@ -38,21 +38,35 @@ double run_fine(const stages::PointCloud::Ptr& source, const stages::PointCloud:
 
 }  // namespace
 
-void bind_fine(SettingsTable& table, CoarseFineSettings& s) {
-  table.add("fine_voxel_m", &s.fine_voxel_m, "m", {0.0, 1.0},
-            "voxel edge for ICP (0 = full resolution); finer than voxel_m because point-to-point "
-            "ICP slides along a smooth back at 10 mm");
-  table.add("icp_max_correspondence_m", &s.icp.max_correspondence_m, "m", {1e-4, 1.0},
+void bind_fine(SettingsTable& table, CoarseFineSettings& s, bool fine_only) {
+  // Issue 12, one key per concept: a backend with one stage names its settings plainly (as
+  // pcl_p2plane, o3d_p2plane and pcl_gicp do), one with two names the fine stage's apart.
+  const std::string voxel = fine_only ? "voxel_m" : "fine_voxel_m";
+  const std::string icp = fine_only ? "" : "icp_";
+  table.add(voxel, &s.fine_voxel_m, "m", {0.0, 1.0},
+            fine_only
+                ? "voxel edge of both clouds (centroids; 0 = full resolution); point-to-point "
+                  "ICP slides along a smooth back at 10 mm"
+                : "voxel edge for ICP (0 = full resolution); finer than voxel_m because "
+                  "point-to-point ICP slides along a smooth back at 10 mm");
+  table.add(icp + "max_correspondence_m", &s.icp.max_correspondence_m, "m", {1e-4, 1.0},
             "ICP ignores pairs farther apart than this");
-  table.add("icp_max_iterations", &s.icp.max_iterations, "", {1, 100000},
+  table.add(icp + "max_iterations", &s.icp.max_iterations, "", {1, 100000},
             "ICP iteration cap (Eq. 9)");
-  table.add("icp_translation_epsilon_m", &s.icp.translation_epsilon_m, "m", {0.0, 0.1},
+  table.add(icp + "translation_epsilon_m", &s.icp.translation_epsilon_m, "m", {0.0, 0.1},
             "ICP stops when a step moves less than this (and turns less than the next)");
-  table.add("icp_rotation_epsilon_rad", &s.icp.rotation_epsilon_rad, "rad", {0.0, 0.1},
+  table.add(icp + "rotation_epsilon_rad", &s.icp.rotation_epsilon_rad, "rad", {0.0, 0.1},
             "ICP stops when a step turns less than this (and moves less than the last)");
-  table.add("icp_anderson_window", &s.icp.anderson_window, "", {0, 50},
+  table.add(icp + "anderson_window", &s.icp.anderson_window, "", {0, 50},
             "steps the Anderson acceleration of ICP extrapolates over (0 = plain ICP); "
             "plain point-to-point ICP creeps along a smooth back");
+  if (fine_only) {  // the names before issue 12's renaming
+    table.alias("fine_voxel_m", "voxel_m");
+    for (const char* key : {"max_correspondence_m", "max_iterations", "translation_epsilon_m",
+                            "rotation_epsilon_rad", "anderson_window"}) {
+      table.alias(std::string("icp_") + key, key);
+    }
+  }
 }
 
 void bind_coarse_fine(SettingsTable& table, CoarseFineSettings& s, Descriptor descriptor,
@@ -90,7 +104,7 @@ void bind_coarse_fine(SettingsTable& table, CoarseFineSettings& s, Descriptor de
   table.add("sac_k_correspondences", &s.sac.k_correspondences, "", {1, 1000},
             "a sample's match is drawn among this many nearest features");
   table.add("seed", &s.sac.seed, "", {0, 2147483647}, "seed of SAC-IA's sampling");
-  bind_fine(table, s);
+  bind_fine(table, s, false);
   table.add("threads", &s.threads, "", {1, 256}, "threads for normals and descriptors");
   table.add("track_skip_coarse", &s.track_skip_coarse,
             "from a non-identity guess run ICP alone first and skip the coarse stage when that "

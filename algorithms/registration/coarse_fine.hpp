@@ -46,8 +46,10 @@ RegistrationResult align_coarse_fine(const Cloud& source, const Cloud& target,
                                      const Eigen::Isometry3d& T_guess, const CoarseFineSettings& s,
                                      Descriptor descriptor, Keypoints keypoints);
 
-/// The fine stage alone (the `icp` backend, and the end of the coarse-to-fine flow).
-void bind_fine(SettingsTable& table, CoarseFineSettings& s);
+/// The fine stage alone (the `icp` backend, and the end of the coarse-to-fine flow). Its keys:
+/// `voxel_m`, `max_iterations`, ... for the backend that has this stage only (`fine_only`, the
+/// old `fine_voxel_m`, `icp_*` names kept as aliases), `fine_voxel_m`, `icp_*` otherwise.
+void bind_fine(SettingsTable& table, CoarseFineSettings& s, bool fine_only);
 RegistrationResult align_fine_only(const Cloud& source, const Cloud& target,
                                    const Eigen::Isometry3d& T_guess, const CoarseFineSettings& s);
 

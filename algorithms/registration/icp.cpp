@@ -10,7 +10,7 @@ class IcpBackend final : public Backend {
   IcpBackend() {
     // From a guess only, a wider capture radius than after SAC-IA.
     settings_.icp.max_correspondence_m = 0.05;
-    bind_fine(table_, settings_);
+    bind_fine(table_, settings_, true);
   }
   std::string name() const override { return "icp"; }
   std::string label() const override { return "ICP"; }

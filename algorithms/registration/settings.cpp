@@ -133,9 +133,26 @@ void SettingsTable::add_text(const std::string& name, std::string* field,
                        }});
 }
 
+void SettingsTable::alias(const std::string& old_name, const std::string& name) {
+  for (auto& setting : settings_) {
+    if (setting.name == old_name) throw std::logic_error("alias '" + old_name + "' is a setting");
+  }
+  for (auto& setting : settings_) {
+    if (setting.name != name) continue;
+    aliases_.emplace_back(old_name, name);
+    setting.doc += " (formerly " + old_name + ", still accepted)";
+    return;
+  }
+  throw std::logic_error("alias '" + old_name + "' of an unknown setting '" + name + "'");
+}
+
 const Setting& SettingsTable::find(const std::string& name) const {
+  std::string current = name;
+  for (const auto& [old_name, to] : aliases_) {
+    if (old_name == name) current = to;
+  }
   for (const auto& setting : settings_) {
-    if (setting.name == name) return setting;
+    if (setting.name == current) return setting;
   }
   std::string known;
   for (const auto& setting : settings_) known += (known.empty() ? "" : ", ") + setting.name;

@@ -6,6 +6,7 @@
 // value and the range), so a bad value stops at the edge instead of inside an algorithm.
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bathbench {
@@ -44,6 +45,11 @@ class SettingsTable {
   void add_text(const std::string& name, std::string* field,
                 std::function<void(const std::string&)> check, const std::string& doc);
 
+  /// Keeps `old_name` working as another name of the setting `name` for one release (issue 12:
+  /// one key per concept across backends). find() and set() accept it; all() lists `name` only,
+  /// whose doc says so.
+  void alias(const std::string& old_name, const std::string& name);
+
   const std::vector<Setting>& all() const { return settings_; }
   const Setting& find(const std::string& name) const;  ///< throws on an unknown name
   void set(const std::string& name, const std::string& value);
@@ -52,6 +58,7 @@ class SettingsTable {
 
  private:
   std::vector<Setting> settings_;
+  std::vector<std::pair<std::string, std::string>> aliases_;  ///< (old name, name)
 };
 
 }  // namespace bathbench

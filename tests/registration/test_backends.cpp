@@ -1,6 +1,7 @@
 // The registration backends on a back-like patch with a known rigid motion (issue 2).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -205,6 +206,45 @@ TEST(Settings, OverridesByNameAndRejectsUnknownKeysAndBadValues) {
   for (const auto& s : backend->settings().all()) {
     EXPECT_FALSE(s.doc.empty()) << s.name;
   }
+}
+
+// Issue 12, one key per concept: the one-stage backends name their iteration cap, correspondence
+// distance and voxel edge alike; icp's old names still reach the same fields and are not listed.
+TEST(Settings, OneStageBackendsShareTheirKeysAndIcpKeepsItsOldNames) {
+  for (const char* name : {"icp", "pcl_p2plane", "pcl_gicp", "o3d_p2plane"}) {
+    auto backend = make_backend(name);
+    for (const char* key : {"voxel_m", "max_correspondence_m", "max_iterations"})
+      EXPECT_NO_THROW(backend->settings().find(key)) << name << " " << key;
+  }
+  auto icp = make_backend("icp");
+  const std::vector<std::array<std::string, 3>> renamed = {
+      // old name, name, a new value
+      {"fine_voxel_m", "voxel_m", "0.003"},
+      {"icp_max_correspondence_m", "max_correspondence_m", "0.03"},
+      {"icp_max_iterations", "max_iterations", "7"},
+      {"icp_translation_epsilon_m", "translation_epsilon_m", "0.001"},
+      {"icp_rotation_epsilon_rad", "rotation_epsilon_rad", "0.001"},
+      {"icp_anderson_window", "anderson_window", "3"}};
+  for (const auto& [old_name, name, value] : renamed) {
+    const std::string before = icp->settings().find(name).get();
+    icp->settings().set_assignment(old_name + "=" + value);
+    EXPECT_NE(icp->settings().find(name).get(), before) << old_name;
+    EXPECT_EQ(icp->settings().find(old_name).get(), icp->settings().find(name).get());
+    for (const auto& s : icp->settings().all()) EXPECT_NE(s.name, old_name);
+  }
+  // A bad value through the old name names the current key and its range.
+  try {
+    icp->settings().set_assignment("icp_max_iterations=0");
+    ADD_FAILURE() << "icp_max_iterations=0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("setting 'max_iterations'"), std::string::npos)
+        << e.what();
+  }
+  // The coarse-fine backends keep the fine stage's names apart from the coarse stage's.
+  auto paper = make_backend("paper");
+  EXPECT_NO_THROW(paper->settings().find("icp_max_iterations"));
+  EXPECT_NO_THROW(paper->settings().find("fine_voxel_m"));
+  EXPECT_THROW(paper->settings().find("max_iterations"), std::invalid_argument);
 }
 
 }  // namespace
