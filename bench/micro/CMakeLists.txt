@@ -33,6 +33,10 @@ endif()
 add_executable(bench_nonrigid bench_nonrigid.cpp)
 target_link_libraries(bench_nonrigid PRIVATE bathbench_registration bathbench_patch
                                              benchmark::benchmark bathbench_warnings)
+if(TARGET bathbench_sequence)  # its track steps on full-resolution synthetic frames
+  target_link_libraries(bench_nonrigid PRIVATE bathbench_sequence)
+  target_compile_definitions(bench_nonrigid PRIVATE BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 # fast_track per stage (issue 15 item 2) on full-resolution synthetic tilt frames.
 if(TARGET bathbench_sequence)
   add_executable(bench_fast_track bench_fast_track.cpp)
