@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -12,18 +11,25 @@
 namespace bathbench {
 namespace {
 
-// The indices of the `count` nodes nearest to x, nearest first (ties by index: deterministic).
-std::vector<int> nearest_nodes(const std::vector<Eigen::Vector3d>& nodes, const Eigen::Vector3d& x,
-                               int count, std::vector<double>& d2) {
-  d2.resize(nodes.size());
-  for (std::size_t j = 0; j < nodes.size(); ++j) d2[j] = (nodes[j] - x).squaredNorm();
-  std::vector<int> order(nodes.size());
-  std::iota(order.begin(), order.end(), 0);
-  const auto closer = [&](int a, int b) { return d2[a] < d2[b] || (d2[a] == d2[b] && a < b); };
-  const int k = std::min<int>(count, static_cast<int>(nodes.size()));
-  std::partial_sort(order.begin(), order.begin() + k, order.end(), closer);
-  order.resize(k);
-  return order;
+// The `count` nodes nearest to x (fewer when there are fewer nodes), nearest first, ties by
+// index (deterministic): index[i], d2[i] its squared distance; returns how many. One pass with
+// an insertion into the short sorted list: the order of sorting every node by (d2, index),
+// without sorting (or allocating for) them all, as skin() runs for every source point.
+int nearest_nodes(const std::vector<Eigen::Vector3d>& nodes, const Eigen::Vector3d& x, int count,
+                  int* index, double* d2) {
+  int k = 0;
+  for (int j = 0; j < static_cast<int>(nodes.size()); ++j) {
+    const double d = (nodes[j] - x).squaredNorm();
+    if (k == count && !(d < d2[k - 1])) continue;  // a tie keeps the lower index, kept first
+    int pos = k < count ? k++ : count - 1;
+    for (; pos > 0 && d < d2[pos - 1]; --pos) {
+      d2[pos] = d2[pos - 1];
+      index[pos] = index[pos - 1];
+    }
+    d2[pos] = d;
+    index[pos] = j;
+  }
+  return k;
 }
 
 }  // namespace
@@ -48,11 +54,13 @@ DeformationGraph::DeformationGraph(const std::vector<Eigen::Vector3d>& points,
                                 std::to_string(settings.skin_nodes + 1) + " are needed");
   }
   std::set<std::pair<int, int>> pairs;  // ordered: the edge list does not depend on hashing
-  std::vector<double> d2;
+  std::vector<int> near(static_cast<std::size_t>(settings.node_neighbours) + 1);
+  std::vector<double> d2(near.size());
   for (int j = 0; j < size(); ++j) {
-    const auto near = nearest_nodes(nodes_, nodes_[j], settings.node_neighbours + 1, d2);
-    for (int k : near) {
-      if (k != j) pairs.insert({std::min(j, k), std::max(j, k)});
+    const int found =
+        nearest_nodes(nodes_, nodes_[j], settings.node_neighbours + 1, near.data(), d2.data());
+    for (int i = 0; i < found; ++i) {
+      if (near[i] != j) pairs.insert({std::min(j, near[i]), std::max(j, near[i])});
     }
   }
   for (const auto& [a, b] : pairs) {
@@ -66,14 +74,15 @@ DeformationGraph::DeformationGraph(const std::vector<Eigen::Vector3d>& points,
 DeformationGraph::Skin DeformationGraph::skin(const Eigen::Vector3d& x) const {
   Skin s;
   if (empty()) return s;
-  std::vector<double> d2;
-  const auto near = nearest_nodes(nodes_, x, skin_nodes_ + 1, d2);
-  s.n = std::min<int>(skin_nodes_, static_cast<int>(near.size()));
-  const double d_max = std::sqrt(d2[near.back()]);
+  std::array<int, kMaxSkin + 1> near;
+  std::array<double, kMaxSkin + 1> d2;
+  const int found = nearest_nodes(nodes_, x, skin_nodes_ + 1, near.data(), d2.data());
+  s.n = std::min(skin_nodes_, found);
+  const double d_max = std::sqrt(d2[found - 1]);
   double sum = 0.0;
   for (int i = 0; i < s.n; ++i) {
     s.node[i] = near[i];
-    const double r = d_max > 0.0 ? 1.0 - std::sqrt(d2[near[i]]) / d_max : 0.0;
+    const double r = d_max > 0.0 ? 1.0 - std::sqrt(d2[i]) / d_max : 0.0;
     s.weight[i] = r * r;
     sum += s.weight[i];
   }

@@ -4,7 +4,6 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 
 namespace bathbench {
@@ -21,19 +20,67 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 
 // The upper-triangle 6x6 blocks of J^T W J that the data and the edges touch, found once: the
 // sparsity pattern does not change between iterations, so the LDLT's ordering is computed once.
+// Block ids in first-use order; node j's diagonal block is added first, so its id is j.
 class BlockPattern {
  public:
-  int index(int a, int b) {  // a <= b
-    const auto [it, inserted] = ids_.try_emplace({a, b}, static_cast<int>(pairs_.size()));
-    if (inserted) pairs_.push_back({a, b});
-    return it->second;
+  explicit BlockPattern(int nodes) : rows_(static_cast<std::size_t>(nodes)) {}
+  int index(int a, int b) {  // a <= b; a node's row holds tens of partners: a short scan
+    auto& row = rows_[static_cast<std::size_t>(a)];
+    for (const auto& [partner, id] : row) {
+      if (partner == b) return id;
+    }
+    row.push_back({b, size()});
+    pairs_.push_back({a, b});
+    return size() - 1;
   }
   int size() const { return static_cast<int>(pairs_.size()); }
   const std::pair<int, int>& pair(int k) const { return pairs_[k]; }
 
  private:
-  std::map<std::pair<int, int>, int> ids_;
+  std::vector<std::vector<std::pair<int, int>>> rows_;  // (b, id) of the blocks (a, b)
   std::vector<std::pair<int, int>> pairs_;
+};
+
+// H's upper triangle from the blocks, in the entry order of the blocks: built from triplets on
+// the first step; later steps write the values into the same places (the pattern is fixed), so
+// H is the same matrix, value for value, without sorting the triplets again.
+class BlockMatrix {
+ public:
+  void assemble(const BlockPattern& pattern, const std::vector<Matrix6d>& blocks, double mu,
+                int n) {
+    std::size_t t = 0;
+    const bool first = H_.rows() == 0;
+    std::vector<Eigen::Triplet<double>> triplets;
+    if (first) triplets.reserve(static_cast<std::size_t>(pattern.size()) * 36);
+    for (int id = 0; id < pattern.size(); ++id) {
+      const auto [a, b] = pattern.pair(id);
+      for (int r = 0; r < 6; ++r) {
+        for (int c = 0; c < 6; ++c) {
+          if (a == b && c < r) continue;  // the upper triangle only
+          const double v = blocks[id](r, c) + (a == b && r == c ? mu : 0.0);
+          if (first) {
+            triplets.emplace_back(6 * a + r, 6 * b + c, v);
+          } else {
+            H_.valuePtr()[slot_[t++]] = v;
+          }
+        }
+      }
+    }
+    if (!first) return;
+    H_.resize(6 * n, 6 * n);
+    H_.setFromTriplets(triplets.begin(), triplets.end());  // compressed, no duplicates
+    slot_.reserve(triplets.size());
+    for (const auto& e : triplets) {
+      const int* begin = H_.innerIndexPtr() + H_.outerIndexPtr()[e.col()];
+      const int* end = H_.innerIndexPtr() + H_.outerIndexPtr()[e.col() + 1];
+      slot_.push_back(std::lower_bound(begin, end, e.row()) - H_.innerIndexPtr());
+    }
+  }
+  const Eigen::SparseMatrix<double>& H() const { return H_; }
+
+ private:
+  Eigen::SparseMatrix<double> H_;
+  std::vector<std::ptrdiff_t> slot_;  // the place in H's values of each block entry
 };
 
 }  // namespace
@@ -51,8 +98,8 @@ EmbeddedDeformationFit fit_embedded_deformation(DeformationGraph& graph,
   const auto& g = graph.nodes();
   const auto& edges = graph.edges();
 
-  BlockPattern pattern;
-  for (int j = 0; j < n; ++j) pattern.index(j, j);
+  BlockPattern pattern(n);
+  for (int j = 0; j < n; ++j) pattern.index(j, j);  // ids 0..n-1: the diagonal blocks
   std::vector<std::array<int, DeformationGraph::kMaxSkin * DeformationGraph::kMaxSkin>>
       point_blocks(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -72,6 +119,7 @@ EmbeddedDeformationFit fit_embedded_deformation(DeformationGraph& graph,
       s.smoothness * static_cast<double>(points.size()) / static_cast<double>(edges.size());
 
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper> ldlt;
+  BlockMatrix H;
   bool analysed = false;
   std::vector<Matrix6d> blocks(pattern.size());
   Eigen::VectorXd rhs(6 * n);
@@ -122,33 +170,20 @@ EmbeddedDeformationFit fit_embedded_deformation(DeformationGraph& graph,
       Jk.rightCols<3>() = -Eigen::Matrix3d::Identity();
       rhs.segment<6>(6 * j) -= lambda * Jj.transpose() * res;
       rhs.segment<6>(6 * k) -= lambda * Jk.transpose() * res;
-      blocks[pattern.index(j, j)].noalias() += lambda * Jj.transpose() * Jj;
-      blocks[pattern.index(k, k)].noalias() += lambda * Jk.transpose() * Jk;
+      blocks[j].noalias() += lambda * Jj.transpose() * Jj;
+      blocks[k].noalias() += lambda * Jk.transpose() * Jk;
       const Matrix6d cross = lambda * (j < k ? Jj.transpose() * Jk : Jk.transpose() * Jj);
       blocks[edge_block[e]] += cross;
     }
     double diag = 0.0;
-    for (int j = 0; j < n; ++j) diag += blocks[pattern.index(j, j)].trace();
+    for (int j = 0; j < n; ++j) diag += blocks[j].trace();
     const double mu = s.damping * diag / (6.0 * n) + 1e-12;
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(static_cast<std::size_t>(pattern.size()) * 36);
-    for (int id = 0; id < pattern.size(); ++id) {
-      const auto [a, b] = pattern.pair(id);
-      for (int r = 0; r < 6; ++r) {
-        for (int c = 0; c < 6; ++c) {
-          if (a == b && c < r) continue;  // the upper triangle only
-          const double v = blocks[id](r, c) + (a == b && r == c ? mu : 0.0);
-          triplets.emplace_back(6 * a + r, 6 * b + c, v);
-        }
-      }
-    }
-    Eigen::SparseMatrix<double> H(6 * n, 6 * n);
-    H.setFromTriplets(triplets.begin(), triplets.end());
+    H.assemble(pattern, blocks, mu, n);
     if (!analysed) {
-      ldlt.analyzePattern(H);
+      ldlt.analyzePattern(H.H());
       analysed = true;
     }
-    ldlt.factorize(H);
+    ldlt.factorize(H.H());
     if (ldlt.info() != Eigen::Success) break;
     const Eigen::VectorXd delta = ldlt.solve(rhs);
     if (!delta.allFinite()) break;
