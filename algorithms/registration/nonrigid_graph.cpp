@@ -23,7 +23,11 @@ namespace {
 
 struct NonrigidGraphSettings {
   std::string rigid = "fast_track";  ///< the backend whose T the deformation refines
-  double source_voxel_m = 0.008;     ///< [m] source voxel edge of the data term
+  /// fast_track's keyframe model (issue 15 v2) for the rigid start: a track's frames continue
+  /// onto its keyframe (~2 ms a frame instead of ~8). Off by default: each call alone, as
+  /// reports/nonrigid measured it (the model came after that run).
+  bool rigid_model = false;
+  double source_voxel_m = 0.008;  ///< [m] source voxel edge of the data term
   DeformationGraphSettings graph;
   EmbeddedDeformationSettings fit;
   /// 6/12 mm plane cells of the target: a D455 back at 0.86 m has ~18 points in a 6 mm cell;
@@ -43,6 +47,9 @@ class NonrigidGraphBackend final : public Backend, public LocalMotion {
   NonrigidGraphBackend() {
     table_.add("rigid", &s_.rigid, {"fast_track", "o3d_p2plane", "pcl_p2plane", "icp", "paper"},
                "rigid backend (default settings) whose estimate the deformation refines");
+    table_.add("rigid_model", &s_.rigid_model,
+               "fast_track's keyframe model for the rigid start (a track continues onto its "
+               "keyframe); false: each call alone");
     table_.add("source_voxel_m", &s_.source_voxel_m, "m", {1e-3, 1.0},
                "source voxel edge of the data term");
     table_.add("node_spacing_m", &s_.graph.node_spacing_m, "m", {0.005, 1.0},
@@ -86,12 +93,14 @@ class NonrigidGraphBackend final : public Backend, public LocalMotion {
     graph_ = DeformationGraph();
     T0_ = T_guess;
     Stopwatch total;
-    if (!rigid_ || rigid_name_ != s_.rigid) {
+    if (!rigid_ || rigid_name_ != s_.rigid || rigid_model_ != s_.rigid_model) {
       rigid_ = make_backend(s_.rigid);
       rigid_name_ = s_.rigid;
-      // Each call alone, as reports/nonrigid measured it: fast_track's keyframe model (issue 15)
-      // came after that run; with it on, the start would change between frames of a track.
-      if (s_.rigid == "fast_track") rigid_->settings().set("model", "false");
+      rigid_model_ = s_.rigid_model;
+      // By default each call alone, as reports/nonrigid measured it: fast_track's keyframe model
+      // (issue 15) came after that run; with it on, the start changes between frames of a track.
+      if (s_.rigid == "fast_track")
+        rigid_->settings().set("model", s_.rigid_model ? "true" : "false");
     }
     RegistrationResult result = rigid_->align(source, target, T_guess);
     // A rigid fit that stopped at its iteration cap on a bending back is still a start; only a
@@ -161,6 +170,7 @@ class NonrigidGraphBackend final : public Backend, public LocalMotion {
   SettingsTable table_;
   std::unique_ptr<Backend> rigid_;
   std::string rigid_name_;
+  bool rigid_model_ = false;
   Eigen::Isometry3d T0_ = Eigen::Isometry3d::Identity();
   DeformationGraph graph_;
 };

@@ -240,5 +240,45 @@ TEST(NonrigidGraph, SameInputSameBits) {
     ASSERT_EQ(std::memcmp(moved[0][k].data(), moved[1][k].data(), sizeof(moved[0][k])), 0);
 }
 
+// rigid_model=true (fast_track's keyframe model for the rigid start): the first call of a track
+// is a fresh one, v1's registration, so it gives the default's bits; the next call, whose source
+// is the last target, continues onto the keyframe (another start, so other bits) and is as
+// accurate on a rigidly moving patch.
+TEST(NonrigidGraph, RigidModelContinuesATrack) {
+  const Eigen::Isometry3d step = small_motion();
+  Cloud frames[3];
+  for (int f = 0; f < 3; ++f) {
+    frames[f] = patch_cloud(60 + f);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    for (int k = 0; k < f; ++k) pose = step * pose;
+    for (auto& p : frames[f].points) p = (pose * p.cast<double>()).cast<float>();
+  }
+  Eigen::Matrix4d T[2][2];
+  double error_mm[2] = {0.0, 0.0};
+  for (int model = 0; model < 2; ++model) {
+    auto backend = nonrigid();
+    backend->settings().set("rigid_model", model ? "true" : "false");
+    for (int call = 0; call < 2; ++call) {
+      const auto result = backend->align(frames[call], frames[call + 1], step);
+      ASSERT_TRUE(result.converged) << result.status;
+      T[model][call] = result.T_target_source.matrix();
+    }
+    double sq = 0.0;  // the second call's motion of frame 1's surface against the truth
+    for (const auto& g : grid()) {
+      const Eigen::Vector3d p = step * g;
+      sq += (local_motion_of(*backend)->move(p) - step * p).squaredNorm();
+    }
+    error_mm[model] = 1e3 * std::sqrt(sq / grid().size());
+  }
+  std::printf(
+      "[ nonrigid ] rigid track, second call: %.3f mm RMS (each call alone), %.3f mm "
+      "(rigid_model)\n",
+      error_mm[0], error_mm[1]);
+  EXPECT_EQ(std::memcmp(T[0][0].data(), T[1][0].data(), sizeof(T[0][0])), 0);
+  EXPECT_NE(std::memcmp(T[0][1].data(), T[1][1].data(), sizeof(T[0][1])), 0);
+  EXPECT_LT(error_mm[1], 1.0);
+  EXPECT_LT(error_mm[1], error_mm[0] + 0.3);
+}
+
 }  // namespace
 }  // namespace bathbench
