@@ -11,6 +11,8 @@
 #include <string>
 #include <utility>
 
+#include "bench/harness/error_split.hpp"
+
 namespace bathbench::harness {
 namespace {
 
@@ -265,14 +267,13 @@ PairMetrics evaluate_moved(const Correspondences& truth, const MovedSource& move
   const Eigen::Matrix3d R_chair_camera = T_chair_camera.linear();
   Eigen::Vector3d axis_sum = Eigen::Vector3d::Zero();
   const Eigen::Isometry3d T_best = best_rigid_transform(truth.source, truth.target);
-  double floor_sum = 0.0, normal_sum = 0.0;
+  double floor_sum = 0.0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   const bool has_normals = truth.normal.size() == truth.size();
   for (std::size_t k = 0; k < truth.size(); ++k) {
     const Eigen::Vector3d error = moved.truth[k] - truth.target[k];
     const Eigen::Vector3d error_chair = R_chair_camera * error;
     axis_sum += error_chair.cwiseAbs2();
-    if (has_normals) normal_sum += std::pow(error.dot(truth.normal[k]), 2);
     floor_sum += (T_best * truth.source[k] - truth.target[k]).squaredNorm();
     centroid += truth.source[k];
   }
@@ -282,9 +283,10 @@ PairMetrics evaluate_moved(const Correspondences& truth, const MovedSource& move
   m.rmse_y_mm = 1000.0 * rms(axis_sum.y(), truth.size());
   m.rmse_z_mm = 1000.0 * rms(axis_sum.z(), truth.size());
   m.floor_rmse_mm = 1000.0 * rms(floor_sum, truth.size());
-  if (has_normals) {
-    m.rmse_normal_mm = 1000.0 * rms(normal_sum, truth.size());
-    m.rmse_tangential_mm = 1000.0 * rms(std::max(0.0, axis_sum.sum() - normal_sum), truth.size());
+  if (has_normals) {  // per point, as the error maps draw them (error_split.hpp)
+    const ErrorSplit split = split_errors(truth, moved.truth);
+    m.rmse_normal_mm = rms_of(split.normal_mm);
+    m.rmse_tangential_mm = rms_of(split.tangential_mm);
   } else {
     m.rmse_normal_mm = m.rmse_tangential_mm = kNaN;
   }

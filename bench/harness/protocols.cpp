@@ -11,6 +11,7 @@
 #include "bench/harness/perturbation_protocol.hpp"
 #include "bench/harness/scene_protocol.hpp"
 #include "bench/harness/session_protocol.hpp"
+#include "bench/harness/track_figures.hpp"
 
 namespace bathbench::harness {
 namespace {
@@ -398,6 +399,17 @@ std::vector<json> run_track(const ProtocolContext& c) {
       put_metrics(record, evaluate_moved(truth[last], tracked, T_k_0, info.T_chair_camera,
                                          clouds[last].points));
       record["rigid_rmse_mm"] = number_or_null(rigid.rmse_mm);
+      record["rigid_rmse_normal_mm"] = number_or_null(rigid.rmse_normal_mm);
+      record["rigid_rmse_tangential_mm"] = number_or_null(rigid.rmse_tangential_mm);
+      if (!c.out_dir.empty() && r == 0) {  // figures off: no cost
+        const auto& b = c.suite.baselines;
+        const bool oracle_in_run = std::find(b.begin(), b.end(), "rigid_oracle") != b.end();
+        const report::FigureLabel label{
+            c.base.value("posture", ""), c.base.value("subject", ""), c.base.value("variant", ""),
+            "Track protocol, frame 0 → " + std::to_string(index[last]) + ", repeat 0."};
+        write_track_error_maps(c.out_dir, {truth[last], tracked.truth, T_k_0, oracle_in_run},
+                               info.T_chair_camera, label);
+      }
     } else {
       put_metrics(record, rigid);
     }

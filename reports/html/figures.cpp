@@ -472,4 +472,99 @@ FigureInfo write_error_figure(const std::string& png_path, const Points& points,
                  {"n_points", points.size()}});
 }
 
+namespace {
+
+double rms(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (double v : values) sum += v * v;
+  return values.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(values.size()));
+}
+
+std::vector<float> as_float(const std::vector<double>& v) {
+  return {v.begin(), v.end()};
+}
+
+}  // namespace
+
+FigureInfo write_error_maps_figure(const std::string& png_path, const Points& points,
+                                   const std::vector<ErrorMapColumn>& columns,
+                                   const FigureLabel& label, const FigureStyle& style,
+                                   const ErrorRange& range) {
+  if (columns.empty()) throw std::invalid_argument("write_error_maps_figure: no columns");
+  // Panels row by row: every column's normal error, then every column's tangential error.
+  std::vector<std::vector<float>> panels(2 * columns.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const ErrorMapColumn& col = columns[c];
+    if (col.normal_mm.size() != points.size() || col.tangential_mm.size() != points.size()) {
+      throw std::invalid_argument("write_error_maps_figure: column '" + col.name + "' has " +
+                                  std::to_string(col.normal_mm.size()) + " normal and " +
+                                  std::to_string(col.tangential_mm.size()) +
+                                  " tangential errors for " + std::to_string(points.size()) +
+                                  " points");
+    }
+    panels[c] = as_float(col.normal_mm);
+    panels[columns.size() + c] = as_float(col.tangential_mm);
+  }
+  ErrorRange r = range;
+  if (!(r.max_mm > r.min_mm)) {
+    r = {0.0f, 0.0f};
+    for (const auto& p : panels) r.max_mm = std::max(r.max_mm, error_scale_top_mm(p));
+  }
+  bool open_top = false;
+  for (const auto& p : panels) open_top = open_top || any_above(p, r.max_mm);
+  const render::ScaleBar bar = error_bar(r.min_mm, r.max_mm, open_top);
+
+  // The discs (thinning, normals) are the same in every panel: made once, recoloured per panel.
+  const PointLayer discs = colored_layer(points, std::vector<Rgb>(points.size()), style);
+  render::RenderOptions o = options_for(View::back, style, false);
+  const int h = style.height_px > 0 ? style.height_px : 400;
+  const int n = static_cast<int>(columns.size());
+  const int strip = render::scale_bar_strip_width(bar, o.scale_bar_width_px);
+  o.height_px = h;
+  o.width_px = std::max(h * 3 / 4, (800 - strip - (n - 1)) / n + 1);  // >= 800 px in all
+  o.frame_on = points;
+  const Rgb kRule{200, 200, 200};
+  std::vector<render::Image> rows;
+  for (int row = 0; row < 2; ++row) {
+    std::vector<render::Image> cells;
+    for (int c = 0; c < n; ++c) {
+      if (c > 0) cells.push_back(render::solid(1, h, kRule));
+      Scene scene;
+      scene.layers.push_back(discs);
+      scene.layers.back().colors = thin(render::colorize(panels[row * n + c], r.min_mm, r.max_mm),
+                                        style.max_points_per_layer);
+      cells.push_back(render::render(scene, o));
+    }
+    if (row > 0) rows.push_back(render::solid(n * o.width_px + n - 1, 1, kRule));
+    rows.push_back(render::hstack(cells, o.background));
+  }
+  const render::Image grid = render::vstack(rows, o.background);
+  const render::Image image = render::hstack(
+      {grid, render::scale_bar_strip(bar, o.scale_bar_width_px, grid.height, o.background)},
+      o.background);
+
+  std::string cols;
+  nlohmann::json data = {{"min_mm", r.min_mm}, {"max_mm", r.max_mm}, {"n_points", points.size()}};
+  data["columns"] = nlohmann::json::array();
+  for (const ErrorMapColumn& col : columns) {
+    const double rn = rms(col.normal_mm), rt = rms(col.tangential_mm);
+    cols += (cols.empty() ? "" : "; ") + col.name + " (RMS normal " + mm(rn) + " mm, tangential " +
+            mm(rt) + " mm)";
+    data["columns"].push_back(
+        {{"name", col.name}, {"normal_rms_mm", rn}, {"tangential_rms_mm", rt}});
+  }
+  FigureInfo info;
+  info.kind = "error_maps";
+  info.title = "Error maps, normal and tangential: " + who(label);
+  info.caption = with_note(
+      "Top row: each point's error along the true skin normal, |e·n| (across the skin: what "
+      "the brush's bristles take up). Bottom row: its error along the skin, |e − (e·n) n|. "
+      "Columns, left to right: " +
+          cols + ". Every panel shows the same points at their true positions, " +
+          view_words(View::back) + " One colour scale for all panels: " + mm(r.min_mm) +
+          " mm (dark blue) to " + mm(r.max_mm) + " mm (yellow, also for more).",
+      label);
+  return finish_image(png_path, image, View::back, info, label, std::move(data));
+}
+
 }  // namespace bathbench::report

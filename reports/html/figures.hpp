@@ -42,7 +42,7 @@ struct ErrorRange {
 
 /// What was written, as the sidecar holds it.
 struct FigureInfo {
-  std::string kind;  ///< pair | back | regions | path | error
+  std::string kind;  ///< pair | back | regions | path | error | error_maps
   std::string png_path;
   std::string title;
   std::string caption;
@@ -121,5 +121,22 @@ FigureInfo write_error_figure(const std::string& png_path, const Points& points,
                               const std::vector<float>& errors_mm,
                               render::View view = render::View::back, const FigureLabel& label = {},
                               const FigureStyle& style = {}, const ErrorRange& range = {});
+
+/// One estimate's column of an error-map figure (issue 19): each point's error along the true
+/// skin normal and along the skin [mm], one value per point of the figure.
+struct ErrorMapColumn {
+  std::string name;  ///< what the estimate is, for the caption, e.g. "rigid floor"
+  std::vector<double> normal_mm, tangential_mm;
+};
+
+/// Per-point error maps side by side (issue 19): one column per estimate, the top row coloured by
+/// |normal error|, the bottom row by |tangential error|, every panel over the same `points` (e.g.
+/// the true positions s*_k) in the back view and framed alike, viridis on one scale for all
+/// panels (`range`, or 0 to the largest of the panels' 95th percentiles, rounded up) with its
+/// bar in mm. The caption and the sidecar give each panel's RMS over all its values.
+FigureInfo write_error_maps_figure(const std::string& png_path, const Points& points,
+                                   const std::vector<ErrorMapColumn>& columns,
+                                   const FigureLabel& label = {}, const FigureStyle& style = {},
+                                   const ErrorRange& range = {});
 
 }  // namespace bathbench::report

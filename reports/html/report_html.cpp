@@ -249,6 +249,7 @@ const std::vector<std::pair<std::string, std::string>>& figure_kinds() {
       {"regions", "Back regions (Figure 5 analogue)"},
       {"pair", "Alignment before and after motion (Figure 10 analogue)"},
       {"error", "Per-point error on the back"},
+      {"error_maps", "Per-point error maps, normal and tangential: rigid against non-rigid"},
       {"path", "Preset and dynamic bathing paths (Figure 13 analogue)"},
       {"session_path", "Session keyframes: the path in use against the true path"},
       {"other", "Other images"}};
@@ -311,7 +312,7 @@ std::string figures_section(const std::vector<Figure>& figures, const ReportOpti
     // across, as in the paper's Figure 10; the other kinds in one flowing row.
     std::string row = "\n";  // never a real row name
     for (const Figure* f : of_kind) {
-      const bool rows = kind == "pair" || kind == "error";
+      const bool rows = kind == "pair" || kind == "error" || kind == "error_maps";
       const std::string who =
           rows ? f->info.value("posture", "") + " · " + f->info.value("subject", "") : "";
       if (who != row) {

@@ -40,6 +40,24 @@ Image hstack(const std::vector<Image>& images, Rgb background) {
   return out;
 }
 
+Image vstack(const std::vector<Image>& images, Rgb background) {
+  int w = 0, h = 0;
+  for (const Image& i : images) {
+    w = std::max(w, i.width);
+    h += i.height;
+  }
+  Image out = solid(w, h, background);
+  int y0 = 0;
+  for (const Image& i : images) {
+    for (int y = 0; y < i.height; ++y) {
+      std::copy_n(i.rgb.data() + static_cast<std::size_t>(y) * i.width * 3, i.width * 3,
+                  out.rgb.data() + static_cast<std::size_t>(y0 + y) * w * 3);
+    }
+    y0 += i.height;
+  }
+  return out;
+}
+
 std::string encode_png(const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3) {

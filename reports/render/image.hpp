@@ -21,6 +21,8 @@ struct Image {
 
 /// The images side by side, top-aligned, on `background` where one is shorter than the others.
 Image hstack(const std::vector<Image>& images, Rgb background);
+/// The images one below the other, left-aligned, on `background` where one is narrower.
+Image vstack(const std::vector<Image>& images, Rgb background);
 /// A vertical rule `width` x `height` px, e.g. between panels.
 Image solid(int width, int height, Rgb color);
 

@@ -186,6 +186,75 @@ TEST(ErrorFigure, RangeFromTheDataAndScaleBar) {
   EXPECT_THROW(write_error_figure((dir / "e.jpg").string(), p, e), std::invalid_argument);
 }
 
+// Issue 19: one column per estimate, normal errors on top and tangential below, one colour
+// scale for all six panels; the caption and sidecar give each panel's RMS of the values drawn.
+TEST(ErrorMapsFigure, ColumnsRowsOneScaleAndTheRmsOfEachPanel) {
+  const fs::path dir = fresh_dir("error_maps");
+  const Points p = sheet();
+  const std::size_t n = p.size();
+  // Column 0 is 0 everywhere (normal) and 8 mm (tangential); column 1 the other way round;
+  // column 2 rises from 0 to 4 mm across the sheet in both rows.
+  std::vector<ErrorMapColumn> cols(3);
+  cols[0] = {"floor", std::vector<double>(n, 0.0), std::vector<double>(n, 8.0)};
+  cols[1] = {"rigid", std::vector<double>(n, 8.0), std::vector<double>(n, 0.0)};
+  cols[2].name = "local";
+  double sum = 0.0;
+  for (const auto& x : p) {
+    const double e = 10.0 * (x.x() + 0.2);
+    cols[2].normal_mm.push_back(e);
+    cols[2].tangential_mm.push_back(e);
+    sum += e * e;
+  }
+  const std::string png = (dir / "m.png").string();
+  const FigureInfo info = write_error_maps_figure(png, p, cols, {"tilt", "s1", "regional", ""});
+  EXPECT_EQ(info.kind, "error_maps");
+  const auto side = nlohmann::json::parse(read_file((dir / "m.json").string()));
+  const auto& data = side.at("data");
+  EXPECT_NEAR(data.at("max_mm").get<double>(), 8.0, 1e-6);  // the largest 95th percentile
+  ASSERT_EQ(data.at("columns").size(), 3u);
+  EXPECT_EQ(data.at("columns")[0].at("normal_rms_mm").get<double>(), 0.0);
+  EXPECT_EQ(data.at("columns")[0].at("tangential_rms_mm").get<double>(), 8.0);
+  EXPECT_NEAR(data.at("columns")[2].at("normal_rms_mm").get<double>(), std::sqrt(sum / n), 1e-12);
+  EXPECT_NE(info.caption.find("floor (RMS normal 0.00 mm, tangential 8.00 mm)"),
+            std::string::npos)
+      << info.caption;
+  EXPECT_NE(info.caption.find("rigid (RMS normal 8.00 mm, tangential 0.00 mm)"),
+            std::string::npos);
+  const render::Image img = render::decode_png(read_file(png));
+  EXPECT_GE(img.width, 800);
+  EXPECT_EQ(img.height, 2 * 400 + 1);
+  // Panels 300 px wide with 1 px rules: top row floor low, rigid high; bottom row the reverse.
+  const auto panel = [&](int col, int row) {
+    PanelCounts c;
+    for (int y = row * 401; y < row * 401 + 400; ++y) {
+      for (int x = col * 301; x < col * 301 + 300; ++x) {
+        c.low += img.at(x, y) == render::viridis(0.0f);
+        c.high += img.at(x, y) == render::viridis(1.0f);
+      }
+    }
+    return c;
+  };
+  EXPECT_GT(panel(0, 0).low, 10000u);
+  EXPECT_EQ(panel(0, 0).high, 0u);
+  EXPECT_GT(panel(1, 0).high, 10000u);
+  EXPECT_EQ(panel(1, 0).low, 0u);
+  EXPECT_GT(panel(0, 1).high, 10000u);
+  EXPECT_GT(panel(1, 1).low, 10000u);
+  // Same input, same bytes.
+  const std::string again = (dir / "m2.png").string();
+  write_error_maps_figure(again, p, cols, {"tilt", "s1", "regional", ""});
+  EXPECT_EQ(read_file(png), read_file(again));
+  // A column whose values do not match the points is named.
+  cols[1].tangential_mm.pop_back();
+  try {
+    write_error_maps_figure(png, p, cols);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'rigid'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(write_error_maps_figure(png, p, {}), std::invalid_argument);
+}
+
 TEST(RunReport, OneFigurePerCellFromTheMedianRepeatAndFramesFetchedOnce) {
   const fs::path dir = fresh_dir("run_report");
   const Points source = sheet();
