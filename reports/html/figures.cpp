@@ -560,7 +560,7 @@ FigureInfo write_error_maps_figure(const std::string& png_path, const Points& po
       "Top row: each point's error along the true skin normal, |e·n| (across the skin: what "
       "the brush's bristles take up). Bottom row: its error along the skin, |e − (e·n) n|. "
       "Columns, left to right: " +
-          cols + ". Every panel shows the same points at their true positions, " +
+          cols + ". Every panel shows the same points at their true positions. " +
           view_words(View::back) + " One colour scale for all panels: " + mm(r.min_mm) +
           " mm (dark blue) to " + mm(r.max_mm) + " mm (yellow, also for more).",
       label);

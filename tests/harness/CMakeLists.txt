@@ -12,6 +12,7 @@ if(TARGET bathbench_harness)
     bathbench_test(test_harness_perturbation SOURCES test_perturbation.cpp LIBS bathbench_harness)
     bathbench_test(test_harness_sweeps SOURCES test_sweeps.cpp LIBS bathbench_harness)
     bathbench_test(test_harness_problems SOURCES test_problems.cpp LIBS bathbench_harness)
+    bathbench_test(test_harness_error_maps SOURCES test_error_maps.cpp LIBS bathbench_harness)
     if(TARGET bathbench)
       bathbench_test(test_harness_subject_suites SOURCES test_subject_suites.cpp
                      LIBS bathbench_harness bathbench_sequence bathbench_body)
