@@ -484,6 +484,32 @@ std::vector<float> as_float(const std::vector<double>& v) {
   return {v.begin(), v.end()};
 }
 
+// Which third of the points' height in the view each point lies in (0 lowest), so the sidecar
+// can say where on the back an error sits (waist, mid back, shoulders).
+std::vector<int> thirds(const Points& points, const Eigen::Vector3f& up) {
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (const auto& p : points) lo = std::min(lo, p.dot(up)), hi = std::max(hi, p.dot(up));
+  std::vector<int> out;
+  out.reserve(points.size());
+  for (const auto& p : points) {
+    const float t = hi > lo ? (p.dot(up) - lo) / (hi - lo) : 0.0f;
+    out.push_back(std::min(2, static_cast<int>(3.0f * t)));
+  }
+  return out;
+}
+
+nlohmann::json rms_by_third(const std::vector<double>& values, const std::vector<int>& third) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int t = 0; t < 3; ++t) {
+    std::vector<double> part;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (third[k] == t) part.push_back(values[k]);
+    }
+    out.push_back(rms(part));
+  }
+  return out;
+}
+
 }  // namespace
 
 FigureInfo write_error_maps_figure(const std::string& png_path, const Points& points,
@@ -543,6 +569,7 @@ FigureInfo write_error_maps_figure(const std::string& png_path, const Points& po
       {grid, render::scale_bar_strip(bar, o.scale_bar_width_px, grid.height, o.background)},
       o.background);
 
+  const std::vector<int> third = thirds(points, render::view_axes(View::back, style.frame).up);
   std::string cols;
   nlohmann::json data = {{"min_mm", r.min_mm}, {"max_mm", r.max_mm}, {"n_points", points.size()}};
   data["columns"] = nlohmann::json::array();
@@ -551,7 +578,11 @@ FigureInfo write_error_maps_figure(const std::string& png_path, const Points& po
     cols += (cols.empty() ? "" : "; ") + col.name + " (RMS normal " + mm(rn) + " mm, tangential " +
             mm(rt) + " mm)";
     data["columns"].push_back(
-        {{"name", col.name}, {"normal_rms_mm", rn}, {"tangential_rms_mm", rt}});
+        {{"name", col.name},
+         {"normal_rms_mm", rn},
+         {"tangential_rms_mm", rt},
+         {"normal_rms_by_third_mm", rms_by_third(col.normal_mm, third)},
+         {"tangential_rms_by_third_mm", rms_by_third(col.tangential_mm, third)}});
   }
   FigureInfo info;
   info.kind = "error_maps";

@@ -133,7 +133,8 @@ struct ErrorMapColumn {
 /// |normal error|, the bottom row by |tangential error|, every panel over the same `points` (e.g.
 /// the true positions s*_k) in the back view and framed alike, viridis on one scale for all
 /// panels (`range`, or 0 to the largest of the panels' 95th percentiles, rounded up) with its
-/// bar in mm. The caption and the sidecar give each panel's RMS over all its values.
+/// bar in mm. The caption and the sidecar give each panel's RMS over all its values; the
+/// sidecar also over the lower, middle and upper third of the points' height in the view.
 FigureInfo write_error_maps_figure(const std::string& png_path, const Points& points,
                                    const std::vector<ErrorMapColumn>& columns,
                                    const FigureLabel& label = {}, const FigureStyle& style = {},

@@ -215,11 +215,14 @@ TEST(ErrorMapsFigure, ColumnsRowsOneScaleAndTheRmsOfEachPanel) {
   EXPECT_EQ(data.at("columns")[0].at("normal_rms_mm").get<double>(), 0.0);
   EXPECT_EQ(data.at("columns")[0].at("tangential_rms_mm").get<double>(), 8.0);
   EXPECT_NEAR(data.at("columns")[2].at("normal_rms_mm").get<double>(), std::sqrt(sum / n), 1e-12);
-  EXPECT_NE(info.caption.find("floor (RMS normal 0.00 mm, tangential 8.00 mm)"),
-            std::string::npos)
+  // By third of the sheet's height: a constant column is the same in each.
+  for (int t = 0; t < 3; ++t) {
+    EXPECT_EQ(data.at("columns")[1].at("normal_rms_by_third_mm")[t].get<double>(), 8.0);
+    EXPECT_EQ(data.at("columns")[1].at("tangential_rms_by_third_mm")[t].get<double>(), 0.0);
+  }
+  EXPECT_NE(info.caption.find("floor (RMS normal 0.00 mm, tangential 8.00 mm)"), std::string::npos)
       << info.caption;
-  EXPECT_NE(info.caption.find("rigid (RMS normal 8.00 mm, tangential 0.00 mm)"),
-            std::string::npos);
+  EXPECT_NE(info.caption.find("rigid (RMS normal 8.00 mm, tangential 0.00 mm)"), std::string::npos);
   const render::Image img = render::decode_png(read_file(png));
   EXPECT_GE(img.width, 800);
   EXPECT_EQ(img.height, 2 * 400 + 1);
