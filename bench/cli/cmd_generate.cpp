@@ -18,7 +18,8 @@ int cmd_generate(const Args& args) {
       "generate",
       "--scenario FILE [--set key=value]... --out DIR\n\n"
       "  Writes DIR/sequence.json, DIR/frames/NNNNNN.pcd, DIR/meshes/NNNNNN.ply and\n"
-      "  DIR/background.pcd (datasets/FORMAT.md). Keys: any scenario field, dotted for\n"
+      "  DIR/background.pcd and DIR/landmarks.json (skin markers) (datasets/FORMAT.md). Keys: any "
+      "scenario field, dotted for\n"
       "  nested ones (motion.amplitude_deg=10, noise.enabled=false); subject=s1|s2 or\n"
       "  subject.height_m, .mass_kg, .sex, .age_years, .name (any subject; FORMAT.md),\n"
       "  seed=N and frames=N (count, keeping the start and end postures) always.\n"
@@ -28,6 +29,7 @@ int cmd_generate(const Args& args) {
   parser.option("out", "output folder (replaced if it already holds a sequence)", true);
   parser.option("encoding", "PCD encoding: binary_compressed (default) or binary");
   parser.flag("no-meshes", "do not write the ground-truth meshes");
+  parser.flag("no-landmarks", "do not write landmarks.json (the skin markers)");
   if (!parser.parse(args)) return 0;
 
   SequenceWriteOptions options;
@@ -45,6 +47,9 @@ int cmd_generate(const Args& args) {
   options.stop_requested = [] { return harness::InterruptGuard::requested(); };
   const auto start = std::chrono::steady_clock::now();
   const auto sequence = make_synthetic_sequence(*parser.get("scenario"), parser.all("set"));
+  if (!parser.has("no-landmarks")) {
+    options.landmarks_at = [&sequence](int i) { return sequence->skin_landmarks(i); };
+  }
   if (!write_sequence(*sequence, out, options)) {
     std::cerr << "generate: stopped; nothing written to " << out << "\n";
     return harness::InterruptGuard::exit_code();

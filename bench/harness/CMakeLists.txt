@@ -16,7 +16,7 @@ add_library(bathbench_harness STATIC
   metrics.cpp baselines.cpp suite.cpp run_matrix.cpp protocols.cpp progress.cpp meta.cpp runner.cpp
   sequences.cpp tables.cpp table_format.cpp session_table.cpp outputs.cpp report_step.cpp merge.cpp scene_protocol.cpp
   scene_figures.cpp session_protocol.cpp session_figures.cpp perturbation_protocol.cpp perturbation_table.cpp fronts_table.cpp error_histogram.cpp
-  out_dir.cpp problems.cpp)
+  out_dir.cpp problems.cpp landmark_error.cpp)
 target_include_directories(bathbench_harness PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(bathbench_harness

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "algorithms/registration/regional.hpp"
+#include "bench/harness/landmark_error.hpp"
 #include "bench/harness/perturbation_protocol.hpp"
 #include "bench/harness/scene_protocol.hpp"
 #include "bench/harness/session_protocol.hpp"
@@ -86,6 +87,19 @@ const LocalMotion* scored_motion(const Backend& backend) {
 
 PointMotion motion_of(const LocalMotion& local) {
   return [&local](const Eigen::Vector3d& p) { return local.move(p); };
+}
+
+// The landmark error of source frame i onto j (issue 18), only for a sequence with landmarks;
+// `motion` null: the registration failed (figures null, the shared count kept).
+void put_pair_landmarks(json& record, const SequenceSource& sequence, int i, int j,
+                        const PointMotion* motion) {
+  const Landmarks* marks = sequence.landmarks();
+  if (marks == nullptr) return;
+  const LandmarkFrame& source = marks->frames.at(static_cast<std::size_t>(i));
+  LandmarkError error = landmark_error(motion ? move_landmarks(source, *motion) : source,
+                                       marks->frames.at(static_cast<std::size_t>(j)));
+  if (motion == nullptr) error.rmse_mm = error.max_mm = NAN;
+  put_landmark_error(record, error);
 }
 
 }  // namespace
@@ -246,6 +260,7 @@ std::vector<json> run_pair(const ProtocolContext& c) {
     if (!run.ok) {
       put_failure(record, "error: " + run.error);
       record["n_points"] = truth.size();
+      put_pair_landmarks(record, c.sequence, i, j, nullptr);
     } else {
       put_alignment(record, run);
       // The backend's own fit (RMSE of its inlier correspondences): no ground truth needed.
@@ -261,6 +276,12 @@ std::vector<json> run_pair(const ProtocolContext& c) {
       } else {
         put_metrics(record, rigid);
       }
+      const LocalMotion* local = scored_motion(c.backend);
+      const PointMotion motion =
+          local != nullptr ? motion_of(*local) : PointMotion([&](const Eigen::Vector3d& p) {
+            return run.result.T_target_source * p;
+          });
+      put_pair_landmarks(record, c.sequence, i, j, &motion);
     }
     records.push_back(record);
     c.tick("repeat " + std::to_string(r + 1) + "/" + std::to_string(c.repeats));
@@ -308,6 +329,11 @@ std::vector<json> run_track(const ProtocolContext& c) {
     const LocalMotion* local = scored_motion(c.backend);
     MovedSource tracked;
     if (local != nullptr) tracked = unmoved_source(truth[last], clouds[0].points);
+    // Frame 0's landmarks, moved through every step as the points are (issue 18).
+    const Landmarks* marks = c.sequence.landmarks();
+    LandmarkFrame marks_moved;
+    if (marks != nullptr) marks_moved = marks->frames.at(0);
+    std::vector<LandmarkError> frame_marks;
     std::string status = "ok";
     bool converged = true;
     int failed = 0;
@@ -338,10 +364,15 @@ std::vector<json> run_track(const ProtocolContext& c) {
       }
       T_k_0 = increment * T_k_0;
       guess = increment;
-      if (local != nullptr) {
-        const PointMotion step =
-            run.ok ? motion_of(*local) : [&](const Eigen::Vector3d& p) { return increment * p; };
-        tracked = move_source(tracked, step);
+      const PointMotion step =
+          local != nullptr && run.ok
+              ? motion_of(*local)
+              : PointMotion([&](const Eigen::Vector3d& p) { return increment * p; });
+      if (local != nullptr) tracked = move_source(tracked, step);
+      if (marks != nullptr) {
+        marks_moved = move_landmarks(marks_moved, step);
+        frame_marks.push_back(
+            landmark_error(marks_moved, marks->frames.at(static_cast<std::size_t>(index[k]))));
       }
       latency.push_back(run.runtime_s);
       frame_cpu.push_back(run.cpu_s);
@@ -400,6 +431,12 @@ std::vector<json> run_track(const ProtocolContext& c) {
       record["rigid_rmse_mm"] = number_or_null(rigid.rmse_mm);
     } else {
       put_metrics(record, rigid);
+    }
+    if (marks != nullptr) {
+      put_landmark_error(record, frame_marks.back());
+      json series = json::array();
+      for (const LandmarkError& e : frame_marks) series.push_back(number_or_null(e.rmse_mm));
+      record["frame_landmark_rmse_mm"] = series;
     }
     records.push_back(record);
     c.tick("repeat " + std::to_string(r + 1) + "/" + std::to_string(c.repeats));

@@ -178,6 +178,23 @@ std::string gt_cell(double value, int digits, bool no_truth) {
   return no_truth && !std::isfinite(value) ? "n/a (no ground truth)" : fixed(value, digits);
 }
 
+// Landmark columns (issue 18) appear only when some record of the protocol has the figure, so
+// tables of runs without landmarks.json stay as they were.
+bool any_landmarks(const View& view) {
+  for (const auto& [cell, runs] : view.cells) {
+    for (const json* r : runs) {
+      if (r->contains("landmark_rmse_mm")) return true;
+    }
+  }
+  return false;
+}
+
+std::string landmark_cell(const std::vector<const json*>& runs, double value) {
+  const bool none = std::none_of(runs.begin(), runs.end(),
+                                 [](const json* r) { return r->contains("landmark_rmse_mm"); });
+  return none ? "n/a (no landmarks)" : fixed(value, 2);
+}
+
 int count_ok(const std::vector<const json*>& runs) {
   int n = 0;
   for (const json* run : runs) n += run->value("status", "") == "ok" ? 1 : 0;
@@ -307,6 +324,7 @@ Table runtime_table(const json& results) {
 
 Table rmse_table(const json& results) {
   const View view = make_view(results, "pair");
+  const bool marks = any_landmarks(view);
   std::ostringstream md, csv;
   md << "# Table 2: registration error (mm)\n\n"
      << "Pair protocol, the same registrations measured two ways. **Measurable without ground "
@@ -323,25 +341,29 @@ Table rmse_table(const json& results) {
      << meta_line(results) << "\n\n"
      << "| posture | backend | NN 10 mm RMSE | x | y | z | paper RMSE | paper x | paper y | "
         "paper z | NN full-res. RMSE | GT RMSE | GT normal | GT tangential | GT rigid floor | "
-        "GT gap to floor | ok / runs |\n"
-     << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "GT gap to floor | ok / runs |"
+     << (marks ? " landmark RMSE (mm) |" : "") << "\n"
+     << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+     << (marks ? "---:|" : "") << "\n";
   csv << "posture,variant,backend,label,rmse_mm,rmse_x_mm,rmse_y_mm,rmse_z_mm,floor_rmse_mm,"
          "gap_mm,rot_err_deg,trans_err_mm,nn_rmse_mm,ok,runs,paper_rmse_mm,paper_x_mm,"
          "paper_y_mm,paper_z_mm,baseline,rmse_normal_mm,rmse_tangential_mm,nn_rmse_x_mm,"
          "nn_rmse_y_mm,nn_rmse_z_mm,nn_voxel_rmse_mm,nn_voxel_rmse_x_mm,nn_voxel_rmse_y_mm,"
-         "nn_voxel_rmse_z_mm\n";
-  const std::vector<std::string> keys = {
+         "nn_voxel_rmse_z_mm"
+      << (marks ? ",landmark_rmse_mm,landmark_max_mm" : "") << "\n";
+  std::vector<std::string> keys = {
       "rmse_mm",           "rmse_x_mm",          "rmse_y_mm",          "rmse_z_mm",
       "floor_rmse_mm",     "rot_err_deg",        "trans_err_mm",       "nn_rmse_mm",
       "rmse_normal_mm",    "rmse_tangential_mm", "nn_rmse_x_mm",       "nn_rmse_y_mm",
       "nn_rmse_z_mm",      "nn_voxel_rmse_mm",   "nn_voxel_rmse_x_mm", "nn_voxel_rmse_y_mm",
       "nn_voxel_rmse_z_mm"};
+  if (marks) keys.insert(keys.end(), {"landmark_rmse_mm", "landmark_max_mm"});
   const std::size_t kOldKeys = 8;  // the CSV's first columns, in their old order
   std::map<std::string, std::map<std::string, Values>> rows;  // variant -> key -> per posture
   std::map<std::string, bool> truth_seen;                     // variant -> any run with GT
   const auto emit = [&](const std::string& posture, const Column& c,
                         std::map<std::string, double> v, const std::string& counts, int ok, int n,
-                        bool baseline, bool no_truth) {
+                        bool baseline, bool no_truth, const std::string& landmark) {
     const double gap = v["rmse_mm"] - v["floor_rmse_mm"];
     std::optional<PaperRmse> paper;
     if (c.backend == "paper" && paper_rmse_mm().count(posture)) paper = paper_rmse_mm().at(posture);
@@ -357,7 +379,7 @@ Table rmse_table(const json& results) {
        << gt_cell(v["rmse_mm"], 2, no_truth) << " | " << gt_cell(v["rmse_normal_mm"], 2, no_truth)
        << " | " << gt_cell(v["rmse_tangential_mm"], 2, no_truth) << " | "
        << gt_cell(v["floor_rmse_mm"], 2, no_truth) << " | " << gt_cell(gap, 2, no_truth) << " | "
-       << counts << " |\n";
+       << counts << " |" << (marks ? " " + landmark + " |" : "") << "\n";
     csv << posture << "," << c.variant << "," << c.backend << ",\"" << c.label << "\"";
     for (std::size_t k = 0; k < kOldKeys; ++k) {
       csv << "," << csv_number(v[keys[k]]);
@@ -383,7 +405,7 @@ Table rmse_table(const json& results) {
       const bool no_truth = none_has_truth(it->second);
       truth_seen[c.variant] = truth_seen[c.variant] || !no_truth;
       emit(posture, c, v, std::to_string(ok) + " / " + std::to_string(n), ok, n, c.baseline,
-           no_truth);
+           no_truth, landmark_cell(it->second, v["landmark_rmse_mm"]));
     }
   }
   for (const auto& c : view.columns) {
@@ -392,7 +414,8 @@ Table rmse_table(const json& results) {
       const Values& per_posture = rows[c.variant][key];
       v[key] = per_posture.empty() ? NAN : mean(per_posture);
     }
-    emit("average", c, v, "", -1, -1, c.baseline, !truth_seen[c.variant]);
+    emit("average", c, v, "", -1, -1, c.baseline, !truth_seen[c.variant],
+         std::isfinite(v["landmark_rmse_mm"]) ? fixed(v["landmark_rmse_mm"], 2) : "n/a (no landmarks)");
   }
   md << "\nThe average rows are the means of the posture rows, as in the paper. The paper's "
         "conclusion quotes other per-axis means (2.64 / 2.61 / 5.17 mm) than its Table 2; the "
@@ -400,11 +423,17 @@ Table rmse_table(const json& results) {
         "truth of real skin, a surface residual like the NN columns is what it could measure. "
         "The CSV also has the ground-truth error per chair axis, the rotation and translation "
         "errors.\n";
+  if (marks) {
+    md << "\nLandmark RMSE: the sequence's named points (landmarks.json, e.g. skin markers) of "
+          "the source frame moved by the estimate against the same names in the target frame, "
+          "over the names seen in both (the CSV also has the largest).\n";
+  }
   return {md.str(), csv.str()};
 }
 
 Table track_table(const json& results) {
   const View view = make_view(results, "track");
+  const bool marks = any_landmarks(view);
   std::ostringstream md, csv;
   md << "# Track protocol: per-frame latency and accumulated error\n\n"
      << "Frame k−1 registered onto frame k, warm-started from the previous increment, chained "
@@ -415,10 +444,12 @@ Table track_table(const json& results) {
         "the last frame's (final NN RMSE).\n\n"
      << meta_line(results) << "\n\n"
      << "| posture | backend | frames | latency median (s) | latency p95 (s) | final RMSE (mm) | "
-        "rigid floor (mm) | ok / runs | final NN RMSE (mm) |\n"
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        "rigid floor (mm) | ok / runs | final NN RMSE (mm) |"
+     << (marks ? " final landmark RMSE (mm) |" : "") << "\n|---|---|---:|---:|---:|---:|---:|---:|---:|"
+     << (marks ? "---:|" : "") << "\n";
   csv << "posture,variant,backend,label,frames,latency_median_s,latency_p95_s,rmse_mm,"
-         "floor_rmse_mm,ok,runs,nn_rmse_mm\n";
+         "floor_rmse_mm,ok,runs,nn_rmse_mm"
+      << (marks ? ",landmark_rmse_mm" : "") << "\n";
   for (const auto& posture : view.postures) {
     for (const auto& c : view.columns) {
       const auto it = view.cells.find({posture, c.variant});
@@ -436,11 +467,16 @@ Table track_table(const json& results) {
       md << "| " << posture_title(posture) << " | " << column_title(c) << " | " << fixed(frames, 0)
          << " | " << fixed(lat, 4) << " | " << fixed(p95, 4) << " | " << gt_cell(rmse, 2, no_truth)
          << " | " << gt_cell(floor_mm, 2, no_truth) << " | " << ok << " / " << runs.size() << " | "
-         << fixed(nn, 2) << " |\n";
+         << fixed(nn, 2) << " |";
+      const double landmark = per_sequence_mean(runs, "landmark_rmse_mm");
+      if (marks) md << " " << landmark_cell(runs, landmark) << " |";
+      md << "\n";
       csv << posture << "," << c.variant << "," << c.backend << ",\"" << c.label << "\","
           << csv_number(frames) << "," << csv_number(lat) << "," << csv_number(p95) << ","
           << csv_number(rmse) << "," << csv_number(floor_mm) << "," << ok << "," << runs.size()
-          << "," << csv_number(nn) << "\n";
+          << "," << csv_number(nn);
+      if (marks) csv << "," << csv_number(landmark);
+      csv << "\n";
     }
   }
   return {md.str(), csv.str()};

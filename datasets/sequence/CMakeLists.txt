@@ -9,7 +9,9 @@ add_library(bathbench_sequence STATIC
   occluder.cpp
   depth_sensor.cpp
   synthetic_sequence.cpp
-  sequence_folder.cpp)
+  sequence_folder.cpp
+  landmarks.cpp
+  skin_markers.cpp)
 target_include_directories(bathbench_sequence PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bathbench_sequence
   PUBLIC Eigen3::Eigen

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "datasets/io/point_table.hpp"
+#include "datasets/sequence/landmarks.hpp"
 
 namespace bathbench {
 
@@ -43,6 +44,8 @@ class SequenceSource {
   /// The share [0, 1] of the back hidden by something in front of it in frame `index`, where the
   /// source knows it (a synthetic sequence: SyntheticSequence); nullopt elsewhere.
   virtual std::optional<double> occluded_back_share(int /*index*/) const { return std::nullopt; }
+  /// Named points per frame (a folder's landmarks.json, issue 18), or null when there are none.
+  virtual const Landmarks* landmarks() const { return nullptr; }
 };
 
 }  // namespace bathbench

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -87,6 +88,7 @@ class FolderSequence final : public SequenceSource {
   PointTable frame(int index) const override;
   Mesh mesh(int index) const override;
   std::optional<PointTable> background() const override;
+  const Landmarks* landmarks() const override { return landmarks_ ? &*landmarks_ : nullptr; }
 
  private:
   void check_index(int index) const;
@@ -94,6 +96,7 @@ class FolderSequence final : public SequenceSource {
   SequenceInfo info_;
   std::vector<std::string> clouds_, meshes_;  ///< checked by confined_file(); "" for no mesh
   std::string background_;
+  std::optional<Landmarks> landmarks_;
 };
 
 [[noreturn]] void bad(const std::string& file, const std::string& field, const std::string& what) {
@@ -193,6 +196,12 @@ FolderSequence::FolderSequence(const std::string& dir) {
     background_ = confined_file(dir, text(j, "background", f, ""), f + ": background");
   }
   info_.has_background = !background_.empty();
+  // Optional, found by its name; read and checked now, like the manifest.
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(fs::path(dir) / kLandmarksFile, ec))) {
+    const std::string path = confined_file(dir, kLandmarksFile, dir + "/" + kLandmarksFile);
+    landmarks_ = read_landmarks(path, info_.frame_count);
+  }
   if (j.contains("generator")) {
     const json& g = j.at("generator");
     if (!g.is_object()) bad(f, "generator", "expected an object");
@@ -269,6 +278,9 @@ bool write_sequence(const SequenceSource& source, const std::string& dir,
   remove_quietly(tmp);
   const bool meshes = options.meshes && info.has_meshes;
   std::optional<PointTable> background;
+  // The writer's landmarks (generate: skin markers), else the source's own (a folder copied).
+  Landmarks landmarks;
+  if (!options.landmarks_at && source.landmarks() != nullptr) landmarks = *source.landmarks();
   try {
     fs::create_directories(tmp / "frames");
     if (meshes) fs::create_directories(tmp / "meshes");
@@ -279,9 +291,14 @@ bool write_sequence(const SequenceSource& source, const std::string& dir,
       }
       write_pcd((tmp / frame_file_name(i)).string(), source.frame(i), options.encoding);
       if (meshes) write_ply_mesh((tmp / mesh_file_name(i)).string(), source.mesh(i));
+      if (options.landmarks_at) landmarks.frames.push_back(options.landmarks_at(i));
     }
     if (options.background && info.has_background) background = source.background();
     if (background) write_pcd((tmp / "background.pcd").string(), *background, options.encoding);
+    const auto seen = [](const LandmarkFrame& f) { return !f.empty(); };
+    if (std::any_of(landmarks.frames.begin(), landmarks.frames.end(), seen)) {
+      write_file_atomically((tmp / kLandmarksFile).string(), landmarks_json(landmarks));
+    }
     write_file_atomically((tmp / "sequence.json").string(),
                           manifest(info, meshes, background.has_value()).dump(2) + "\n");
     const fs::path old = target.string() + ".old" + suffix;

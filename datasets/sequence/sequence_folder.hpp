@@ -16,6 +16,9 @@ struct SequenceWriteOptions {
   PcdEncoding encoding = PcdEncoding::kBinaryCompressed;
   bool meshes = true;      ///< write meshes/ when the source has them
   bool background = true;  ///< write background.pcd when the source has one
+  /// When set, landmarks.json gets these points for frame i (asked right after frame i is
+  /// written); otherwise it holds the source's landmarks(), if any.
+  std::function<LandmarkFrame(int)> landmarks_at;
   /// Asked before each frame (a SIGINT/SIGTERM flag): true stops the write.
   std::function<bool()> stop_requested = [] { return false; };
 };

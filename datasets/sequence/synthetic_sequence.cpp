@@ -58,6 +58,7 @@ SyntheticSequence::SyntheticSequence(Scenario scenario, std::unique_ptr<Body> bo
   body_triangles_ = static_cast<int>(start.mesh.triangles.size());
   check_body(start, start.mesh.triangles.size(), origin);
   labels_ = start.triangle_label;
+  markers_ = place_skin_markers(start);
   labels_.insert(labels_.end(), scene_.triangle_label.begin(), scene_.triangle_label.end());
   if (scenario_.occluder.enabled) {
     back_extent_ = back_extent(start);

@@ -11,6 +11,7 @@
 #include "datasets/sequence/bath_scene.hpp"
 #include "datasets/sequence/scenario.hpp"
 #include "datasets/sequence/sequence.hpp"
+#include "datasets/sequence/skin_markers.hpp"
 
 namespace bathbench {
 
@@ -32,6 +33,13 @@ class SyntheticSequence final : public SequenceSource {
   /// without the occluder.
   std::optional<double> occluded_back_share(int index) const override;
 
+  /// The skin markers' points in frame `index` (camera frame, m): what `generate` writes into
+  /// landmarks.json. Not landmarks(): a scenario run in memory keeps its records as they were.
+  LandmarkFrame skin_landmarks(int index) const {
+    return marker_points(markers_, posed_mesh(index));
+  }
+  const std::vector<SkinMarker>& skin_markers() const { return markers_; }
+
   const Scenario& scenario() const { return scenario_; }
   int body_triangle_count() const { return body_triangles_; }
   /// Label per triangle of the combined mesh (the same in every frame): body, scene, occluder.
@@ -48,7 +56,8 @@ class SyntheticSequence final : public SequenceSource {
   SequenceInfo info_;
   int body_triangles_ = 0;
   std::vector<int32_t> labels_;
-  mutable std::mutex cache_mutex_;  // the last posed mesh: frame(i) then mesh(i) poses once
+  std::vector<SkinMarker> markers_;  // placed on the start posture
+  mutable std::mutex cache_mutex_;   // the last posed mesh: frame(i) then mesh(i) poses once
   mutable int cached_index_ = -1;
   mutable Mesh cached_mesh_;
 };

@@ -25,3 +25,7 @@ if(TARGET bathbench)
                  LIBS bathbench_io nlohmann_json::nlohmann_json)
   add_dependencies(test_harness_cli_outputs bathbench)
 endif()
+# The landmark error (issue 18): formula, runs with and without landmarks, generated markers.
+if(TARGET bathbench_harness AND TARGET bathbench_registration AND TARGET bathbench_sequence)
+  bathbench_test(test_harness_landmarks SOURCES test_landmarks.cpp LIBS bathbench_harness)
+endif()

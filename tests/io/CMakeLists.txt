@@ -33,3 +33,6 @@ if(TARGET bathbench_ros2_bag AND TARGET bathbench)
                  LIBS bathbench_ros2_bag bathbench_sequence SQLite::SQLite3)
   add_dependencies(test_io_ros2_bag bathbench)
 endif()
+
+# landmarks.json (issue 18): the reader's checks and the folder reader and writer around it.
+bathbench_test(test_io_landmarks SOURCES test_landmarks.cpp LIBS bathbench_sequence)
