@@ -6,6 +6,10 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "bench/cli/arg_parser.hpp"
 #include "datasets/sequence/occluder.hpp"
@@ -42,6 +46,23 @@ struct BackMotion {
   double rigid_rotation_deg = 0.0;
   double rigid_residual_mm = 0.0;
 };
+
+// landmarks.json (issue 18): which names, and in how many frames any point is.
+struct LandmarkSummary {
+  std::vector<std::string> names;  // sorted
+  int frames = 0;
+};
+std::optional<LandmarkSummary> summarize(const Landmarks* marks) {
+  if (marks == nullptr) return std::nullopt;
+  LandmarkSummary out;
+  std::set<std::string> names;
+  for (const LandmarkFrame& f : marks->frames) {
+    out.frames += f.empty() ? 0 : 1;
+    for (const auto& [name, p] : f) names.insert(name);
+  }
+  out.names.assign(names.begin(), names.end());
+  return out;
+}
 
 BackMotion back_motion(const SequenceSource& seq, const PointTable& first) {
   BackMotion out;
@@ -109,6 +130,7 @@ int cmd_inspect(const Args& args) {
 
   const auto seq = open_sequence_folder(dir);
   const SequenceInfo& info = seq->info();
+  const std::optional<LandmarkSummary> marks = summarize(seq->landmarks());
   std::size_t points = 0, valid = 0, min_valid = SIZE_MAX, max_valid = 0, gt_frames = 0;
   std::map<int, std::size_t> labels;
   BackMotion motion;
@@ -175,6 +197,7 @@ int cmd_inspect(const Args& args) {
           {"rigid_rotation_deg", motion.rigid_rotation_deg},
           {"rigid_residual_mm", motion.rigid_residual_mm}}},
     };
+    if (marks) out["landmarks"] = {{"names", marks->names}, {"frames_with_points", marks->frames}};
     nlohmann::json generator = nlohmann::json::object();
     for (const auto& [k, v] : info.generator) generator[k] = v;
     out["generator"] = generator;
@@ -206,6 +229,12 @@ int cmd_inspect(const Args& args) {
                                 : std::string("no"))
             << "\n"
             << "background    " << (info.has_background ? "yes" : "no") << "\n";
+  if (marks) {
+    std::cout << "landmarks     " << marks->names.size() << " names in " << marks->frames << " of "
+              << info.frame_count << " frames:";
+    for (const std::string& name : marks->names) std::cout << " " << name;
+    std::cout << "\n";
+  }
   if (motion.points > 0) {
     std::cout << "back motion   first to last frame: " << motion.points << " back points, RMS "
               << motion.rms_mm << " mm (max " << motion.max_mm << " mm), rigid fit turning "
