@@ -161,6 +161,41 @@ TEST(CliOutputs, SignalledGenerateLeavesNothing) {
   }
 }
 
+// Issue 18: generate writes the skin markers (not with --no-landmarks), and a bad landmarks.json
+// stops `run` before any work: exit 2 naming the file and the key, no --out.
+TEST(CliOutputs, GenerateWritesLandmarksAndABadFileStopsRun) {
+  const fs::path root = scratch("landmarks");
+  ASSERT_EQ(run_binary(generate_args(root / "seq", 2), root / "gen.txt"), 0)
+      << read_file((root / "gen.txt").string());
+  const nlohmann::json marks =
+      nlohmann::json::parse(read_file((root / "seq" / "landmarks.json").string()));
+  EXPECT_EQ(marks.at("format"), "bathbench.landmarks/1");
+  ASSERT_EQ(marks.at("frames").size(), 2u);
+  EXPECT_EQ(marks.at("frames")[1].at("points").size(), 5u);
+  std::vector<std::string> plain = generate_args(root / "plain", 2);
+  plain.push_back("--no-landmarks");
+  ASSERT_EQ(run_binary(plain, root / "gen.txt"), 0);
+  EXPECT_FALSE(fs::exists(root / "plain" / "landmarks.json"));
+
+  write_file_atomically((root / "suite.json").string(),
+                        R"({"format": "bathbench.suite/1", "name": "marks", "repeats": 1,
+                            "warmup": 0, "variants": ["icp"], "protocols": ["pair"],
+                            "baselines": [], "sequences": [{"folder": "seq"}]})");
+  write_file_atomically((root / "seq" / "landmarks.json").string(),
+                        R"({"format": "bathbench.landmarks/1", "unit": "mm", "frames": [
+                            {"frame": 2, "points": {"a": [0, 0, 900]}}]})");
+  const fs::path log = root / "log.txt";
+  EXPECT_EQ(run_binary({"run", "--suite", (root / "suite.json").string(), "--out",
+                        (root / "out").string()},
+                       log),
+            2);
+  EXPECT_NE(text_of(log).find("seq/landmarks.json: frames[0].frame: 2 is not a frame of the "
+                              "sequence (0..1)"),
+            std::string::npos)
+      << text_of(log);
+  EXPECT_FALSE(fs::exists(root / "out"));
+}
+
 TEST(CliOutputs, SigtermedRunWritesTheFinishedRunsMarkedIncomplete) {
   const fs::path root = scratch("run");
   ASSERT_EQ(run_binary(generate_args(root / "seq", 2), root / "gen.txt"), 0)
