@@ -18,6 +18,7 @@ submit_shards() {
   id=$(sbatch --parsable "${common[@]}" --array="$list" --output="$dir/logs/shard-%a.%A.out" \
     "$queue_dir/shard.sh" "$bathbench" "$suite" "$shards" "$dir" "${run_options[@]}")
   id=${id%%;*}  # "id;cluster" on a multi-cluster set-up
+  [[ -n $id ]] || { echo "queue.sh: sbatch gave no job id for shards $list (see above)" >&2; return 2; }
   echo "$id shards $list" >>"$dir/slurm/jobs"
   echo "$id"
 }
@@ -31,6 +32,7 @@ submit_merge() {
   id=$(sbatch --parsable "${common[@]}" --output="$dir/logs/merge.%j.out" \
     "$queue_dir/merge.sh" "$bathbench" "$shards" "$dir")
   id=${id%%;*}
+  [[ -n $id ]] || { echo "queue.sh: sbatch gave no job id for the merge (see above)" >&2; return 2; }
   echo "$id merge" >>"$dir/slurm/jobs"
   echo "$id"
 }
