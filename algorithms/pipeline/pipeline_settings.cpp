@@ -17,12 +17,29 @@ SettingsTable pipeline_settings_table(ScenePipelineSettings& s) {
   t.add("preprocess.outlier_two_sided", &p.outlier_two_sided, "Eq. (2): also drop d < mu - a s");
   t.add("preprocess.outlier_window_px", &p.outlier_window_px, "", {1, 50},
         "organized k-NN window half-size");
+  t.add("preprocess.outlier_min_neighbors", &p.outlier_min_neighbors, "", {1, 1000},
+        "Eq. (2): fewer neighbours found than this: an outlier");
+  t.add("preprocess.outlier_radius_m", &p.outlier_radius_m, "m", {1e-4, 1.0},
+        "unorganized clouds: k-NN search radius");
+  // preprocess.y_min_m / y_max_m are not here: their default is "no bound" (infinite), which a
+  // range of finite numbers cannot hold; they are not in the paper.
   t.add("preprocess.seat_removal", &p.seat_removal, "delete what the empty-chair capture has");
   t.add("preprocess.seat_removal_first", &p.seat_removal_first,
         "seat removal before Eq. (2) (false: the paper's order)");
   t.add("preprocess.background_tolerance_m", &p.background_tolerance_m, "m", {0.0, 1.0},
         "seat removal depth margin");
   SegmentationSettings& g = s.segmentation;
+  t.add("segmentation.seat_level_m", &g.seat_level_m, "m", {-2.0, 2.0},
+        "body points below this (legs) do not set y_hip");
+  t.add("segmentation.hip_percentile", &g.hip_percentile, "", {0.0, 1.0},
+        "y_hip = this quantile of the body's y (a robust minimum)");
+  t.add("segmentation.hip_offset_m", &g.hip_offset_m, "m", {-1.0, 1.0}, "added to that quantile");
+  t.add("segmentation.min_torso_height_m", &g.min_torso_height_m, "m", {0.0, 2.0},
+        "the shoulder line is at least this above y_hip");
+  t.add("segmentation.centre_reach_m", &g.centre_reach_m, "m", {0.0, 2.0},
+        "the torso component's mean x is this near the centre");
+  t.add("segmentation.profile_bin_m", &g.profile_bin_m, "m", {1e-4, 0.5},
+        "x bins of a slice's depth profile");
   t.add("segmentation.hip_band_m", &g.hip_band_m, "m", {1e-3, 2.0}, "hip points: band above y_hip");
   t.add("segmentation.slice_m", &g.slice_m, "m", {1e-3, 0.5}, "horizontal slice height");
   t.add("segmentation.gap_m", &g.gap_m, "m", {1e-3, 1.0},
@@ -47,6 +64,17 @@ SettingsTable pipeline_settings_table(ScenePipelineSettings& s) {
   t.add("segmentation.lateral_share", &g.lateral_share, "", {0.0, 1.0},
         "share of the torso half-width kept (1: the paper's hull alone)");
   PathSettings& h = s.path;
+  t.add_choice(
+      "path.pattern", {"right-left", "up-down", "bow"},
+      [&h] { return path_pattern_name(h.pattern); },
+      [&h](const std::string& v) { h.pattern = parse_path_pattern(v); },
+      "Section 3.2 stroke pattern");
+  t.add_choice(
+      "path.region", region_names(), [&h] { return region_name(h.region); },
+      [&h](const std::string& v) { h.region = parse_region(v); },
+      "Section 3.1 region the path covers");
+  t.add("path.min_slice_points", &h.min_slice_points, "", {1, 1000000},
+        "fewer points in a slab: the stroke is skipped");
   t.add("path.zeta_m", &h.zeta_m, "m", {1e-4, 1.0}, "distance between the planes F1 and F2");
   t.add("path.stroke_spacing_m", &h.stroke_spacing_m, "m", {1e-3, 1.0},
         "between neighbouring strokes");

@@ -119,6 +119,24 @@ void SettingsTable::add(const std::string& name, std::string* field,
                        }});
 }
 
+void SettingsTable::add_choice(const std::string& name, std::vector<std::string> allowed,
+                               std::function<std::string()> get,
+                               std::function<void(const std::string&)> set,
+                               const std::string& doc) {
+  std::string text;
+  for (const auto& a : allowed) text += (text.empty() ? "" : "|") + a;
+  const std::string value = get();
+  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+    throw std::logic_error("setting '" + name + "': default '" + value + "' is not one of " + text);
+  }
+  settings_.push_back(
+      {name, "string", "", doc, value, text, get, [name, allowed, text, set](const std::string& v) {
+         if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+           bad_value(name, v, "one of " + text);
+         set(v);
+       }});
+}
+
 void SettingsTable::add_text(const std::string& name, std::string* field,
                              std::function<void(const std::string&)> check,
                              const std::string& doc) {

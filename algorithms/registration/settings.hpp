@@ -40,6 +40,12 @@ class SettingsTable {
   void add(const std::string& name, std::string* field, std::vector<std::string> allowed,
            const std::string& doc);
 
+  /// One of `allowed` held as something else (an enum): `get` names the field's value, `set`
+  /// stores a name already checked against `allowed`.
+  void add_choice(const std::string& name, std::vector<std::string> allowed,
+                  std::function<std::string()> get, std::function<void(const std::string&)> set,
+                  const std::string& doc);
+
   /// Free text (e.g. a command line): `check` throws std::invalid_argument for a value it
   /// refuses; the message is prefixed with the setting's name.
   void add_text(const std::string& name, std::string* field,

@@ -83,7 +83,7 @@ struct Suite {
   SessionOptions session;
   PerturbationOptions perturbation;
   /// The scene protocol's pipeline settings by name (algorithms/pipeline/pipeline_settings.hpp),
-  /// e.g. {"frame_step": 3, "path.pattern": "bow"}; checked when the suite is read.
+  /// e.g. {"frame_step": 3, "path.pattern": "up-down"}; checked when the suite is read.
   Overrides pipeline;
   /// Protocols run by some variants only, e.g. {"scene": ["paper"]}; a protocol not named here
   /// runs every variant. Checked against the variants by check_suite().

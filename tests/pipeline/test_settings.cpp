@@ -24,5 +24,33 @@ TEST(PipelineSettings, NonsenseValuesAreRefused) {
   }
 }
 
+// Issue 12: every field a suite may want reaches its struct by name, enums included (the scene
+// protocol used to be stuck on the bow path: `path.pattern` was not a key).
+TEST(PipelineSettings, EnumsAndTheOnceMissingFieldsAreSettableByName) {
+  ScenePipelineSettings settings;
+  SettingsTable table = pipeline_settings_table(settings);
+  EXPECT_EQ(table.find("path.pattern").default_value, "bow");
+  EXPECT_EQ(table.find("path.region").default_value, "whole");
+  table.set("path.pattern", "up-down");
+  table.set("path.region", "upper-left");
+  table.set("path.min_slice_points", "12");
+  table.set("preprocess.outlier_min_neighbors", "5");
+  table.set("segmentation.hip_percentile", "0.01");
+  EXPECT_EQ(settings.path.pattern, PathPattern::kUpDown);
+  EXPECT_EQ(settings.path.region, Region::kUpperLeft);
+  EXPECT_EQ(settings.path.min_slice_points, 12);
+  EXPECT_EQ(settings.preprocess.outlier_min_neighbors, 5);
+  EXPECT_DOUBLE_EQ(settings.segmentation.hip_percentile, 0.01);
+  EXPECT_EQ(table.find("path.pattern").get(), "up-down");
+  try {
+    table.set("path.pattern", "zigzag");
+    ADD_FAILURE() << "accepted zigzag";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'path.pattern'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("right-left|up-down|bow"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(settings.path.pattern, PathPattern::kUpDown);  // a refused value changes nothing
+}
+
 }  // namespace
 }  // namespace bathbench
