@@ -15,6 +15,7 @@
 #include "algorithms/registration/registry.hpp"
 #include "bench/cli/arg_parser.hpp"
 #include "bench/harness/out_dir.hpp"
+#include "bench/harness/path_error_fields.hpp"
 #include "bench/harness/scene_figures.hpp"
 #include "datasets/io/atomic_file.hpp"
 #include "datasets/sequence/sequence_folder.hpp"
@@ -64,18 +65,6 @@ json flags_json(const SceneFrame& f) {
           {"segmentation_failed", f.segmentation_status != "ok"}};
 }
 
-json path_error_json(const PathError& e) {
-  return {{"path_rmse_mm", e.rmse_m * 1e3},
-          {"path_max_mm", e.max_m * 1e3},
-          {"path_normal_rmse_mm", e.normal_rmse_m * 1e3},
-          {"path_normal_max_mm", e.normal_max_m * 1e3},
-          {"path_tangential_rmse_mm", e.tangential_rmse_m * 1e3},
-          {"path_tangential_max_mm", e.tangential_max_m * 1e3},
-          {"path_within_tolerance", e.within_share},
-          {"path_points_scored", e.n_points},
-          {"path_points_unanchored", e.n_unanchored}};
-}
-
 json segmentation_json(const SegmentationScore& s) {
   return {{"seg_precision", s.precision}, {"seg_recall", s.recall}, {"seg_iou", s.iou}};
 }
@@ -96,7 +85,7 @@ json landmarks_json(const BackLandmarks& L) {
 json metrics_json(const SceneRun& run, const json& header) {
   json summary = header;
   summary.update(segmentation_json(run.segmentation));
-  summary.update(path_error_json(run.path_error));
+  summary.update(harness::path_error_fields(run.path_error));
   double reg_s = 0.0, pre_s = 0.0, seg_s = 0.0;
   for (const SceneFrame& f : run.frames)
     reg_s += f.registration_s, pre_s += f.preprocess_s, seg_s += f.segmentation_s;
@@ -123,7 +112,7 @@ json metrics_json(const SceneRun& run, const json& header) {
               {"registration_s", f.registration_s},
               {"landmarks", landmarks_json(f.landmarks)}};
     if (f.has_truth) r.update(segmentation_json(f.segmentation));
-    if (f.has_path_error) r.update(path_error_json(f.path_error));
+    if (f.has_path_error) r.update(harness::path_error_fields(f.path_error));
     frames.push_back(r);
   }
   return {{"format", "bathbench.plan_metrics/1"},

@@ -14,7 +14,7 @@ configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bench/har
 
 add_library(bathbench_harness STATIC
   metrics.cpp error_split.cpp baselines.cpp suite.cpp run_matrix.cpp protocols.cpp progress.cpp meta.cpp runner.cpp
-  sequences.cpp tables.cpp table_format.cpp session_table.cpp outputs.cpp report_step.cpp merge.cpp scene_protocol.cpp
+  sequences.cpp tables.cpp table_format.cpp session_table.cpp outputs.cpp report_step.cpp merge.cpp scene_protocol.cpp path_error_fields.cpp
   scene_figures.cpp track_figures.cpp session_protocol.cpp session_figures.cpp perturbation_protocol.cpp perturbation_table.cpp fronts_table.cpp error_histogram.cpp flag_score.cpp
   out_dir.cpp problems.cpp landmark_error.cpp)
 target_include_directories(bathbench_harness PUBLIC ${PROJECT_SOURCE_DIR}

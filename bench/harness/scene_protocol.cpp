@@ -7,23 +7,13 @@
 #include "algorithms/pipeline/scene_pipeline.hpp"
 #include "bench/harness/error_histogram.hpp"
 #include "bench/harness/metrics.hpp"
+#include "bench/harness/path_error_fields.hpp"
 #include "bench/harness/scene_figures.hpp"
 
 namespace bathbench::harness {
 namespace {
 
 using nlohmann::json;
-
-void put_path_error(json& r, const PathError& e) {
-  r["path_rmse_mm"] = e.rmse_m * 1e3;
-  r["path_max_mm"] = e.max_m * 1e3;
-  r["path_normal_rmse_mm"] = e.normal_rmse_m * 1e3;
-  r["path_normal_max_mm"] = e.normal_max_m * 1e3;
-  r["path_tangential_rmse_mm"] = e.tangential_rmse_m * 1e3;
-  r["path_tangential_max_mm"] = e.tangential_max_m * 1e3;
-  r["path_within_tolerance"] = e.within_share;
-  r["path_points_scored"] = e.n_points;
-}
 
 // Table 3 scores the frames after the reference only (frame 0's path is scored against its own
 // frame and always lies inside): the pooled error of those frames, the distribution of their
@@ -172,7 +162,7 @@ std::vector<json> run_scene(const ProtocolContext& c) {
   record["seg_precision"] = run.segmentation.precision;
   record["seg_recall"] = run.segmentation.recall;
   record["seg_iou"] = run.segmentation.iou;
-  put_path_error(record, run.path_error);
+  record.update(path_error_fields(run.path_error));
   json latency = json::array(), registration = json::array(), within = json::array(),
        normal_max = json::array(), flagged = json::array();
   std::vector<double> registration_s;
