@@ -9,6 +9,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "reports/results/statistics.hpp"
+
 namespace bathbench::gate {
 namespace {
 
@@ -96,11 +98,9 @@ CalibrationResult run_calibration(int repeats) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (checksum != result.checksum) throw std::runtime_error("calibration: checksum changed");
   }
-  std::sort(times.begin(), times.end());
-  const std::size_t n = times.size();
-  result.median_s = n % 2 == 1 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
-  result.min_s = times.front();
-  result.max_s = times.back();
+  result.median_s = results::finite_median(times);
+  result.min_s = *std::min_element(times.begin(), times.end());
+  result.max_s = *std::max_element(times.begin(), times.end());
   return result;
 }
 

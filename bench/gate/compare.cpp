@@ -7,6 +7,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "reports/results/statistics.hpp"
+
 namespace bathbench::gate {
 namespace {
 
@@ -29,11 +31,9 @@ std::string value_text(const Value& v, int decimals) {
   return v ? fixed(*v, decimals) : "n/a";
 }
 
-Value median(std::vector<double> values) {
+Value median(std::vector<double> values) {  // the values are finite (number() below)
   if (values.empty()) return std::nullopt;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return results::finite_median(std::move(values));
 }
 
 bool is_ok(const json& run) {

@@ -21,7 +21,7 @@ target_include_directories(bathbench_harness PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(bathbench_harness
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE bathbench_warnings)
+  PRIVATE bathbench_results bathbench_warnings)
 foreach(lib bathbench_io bathbench_sequence bathbench_registration bathbench_pipeline
             bathbench_report)
   if(TARGET ${lib})

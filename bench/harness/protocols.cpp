@@ -13,6 +13,7 @@
 #include "bench/harness/scene_protocol.hpp"
 #include "bench/harness/session_protocol.hpp"
 #include "bench/harness/track_figures.hpp"
+#include "reports/results/statistics.hpp"
 
 namespace bathbench::harness {
 namespace {
@@ -148,17 +149,14 @@ double process_cpu_s() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
+// One median and one nearest-rank percentile in the tree (reports/results/statistics.hpp); the
+// protocols pass finite, non-empty lists, on which they are the plain ones.
 double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return results::finite_median(std::move(values));
 }
 
-// Nearest-rank percentile of a non-empty list.
 double percentile(std::vector<double> values, double share) {
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(share * double(values.size())));
-  return values[std::min(values.size(), std::max<std::size_t>(rank, 1)) - 1];
+  return results::finite_percentile(std::move(values), share);
 }
 
 const std::vector<ProtocolEntry>& protocols() {

@@ -22,7 +22,7 @@ endif()
 if(TARGET bathbench_plain_recipes)
   find_package(OpenMP REQUIRED)
   add_executable(bench_wrapper_cost bench_wrapper_cost.cpp)
-  target_link_libraries(bench_wrapper_cost PRIVATE bathbench_registration bathbench_plain_recipes
+  target_link_libraries(bench_wrapper_cost PRIVATE bathbench_registration bathbench_plain_recipes bathbench_results
                                                    benchmark::benchmark
                                                    OpenMP::OpenMP_CXX bathbench_warnings)
   target_compile_definitions(bench_wrapper_cost PRIVATE

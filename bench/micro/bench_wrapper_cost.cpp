@@ -21,6 +21,7 @@
 #include "algorithms/registration/guards.hpp"
 #include "algorithms/registration/plain_recipes.hpp"
 #include "algorithms/registration/registry.hpp"
+#include "reports/results/statistics.hpp"
 
 namespace bathbench {
 namespace {
@@ -70,11 +71,6 @@ double thread_cpu_s() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 // Each iteration runs the wrapper and the recipe, in turn first, each timed in thread CPU time,
 // so that both see the same machine load: a shared machine's drift cancels in the ratio.
 // `voxel_m` <= 0 keeps the backend's default.
@@ -108,9 +104,9 @@ void BM_Paired(benchmark::State& state, const char* name, double voxel_m, Recipe
     benchmark::DoNotOptimize(r.T_target_source.data());
     benchmark::DoNotOptimize(ref.T_target_source.data());
   }
-  state.counters["wrapper_ms"] = median(wrapper_s) * 1e3;
-  state.counters["plain_ms"] = median(plain_s) * 1e3;
-  state.counters["ratio"] = median(wrapper_s) / median(plain_s);
+  state.counters["wrapper_ms"] = results::finite_median(wrapper_s) * 1e3;
+  state.counters["plain_ms"] = results::finite_median(plain_s) * 1e3;
+  state.counters["ratio"] = results::finite_median(wrapper_s) / results::finite_median(plain_s);
   state.counters["max_abs_diff"] =
       (r.T_target_source.matrix() - ref.T_target_source).cwiseAbs().maxCoeff();
   state.counters["fitness_diff_m"] = std::abs(r.fitness_m - ref.fitness_m);

@@ -22,7 +22,7 @@ add_library(bathbench_report
 target_include_directories(bathbench_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bathbench_report
   PUBLIC bathbench_render nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE bathbench_io bathbench_warnings)
+  PRIVATE bathbench_io bathbench_results bathbench_warnings)
 # The viewer's default three.js: reports/viewer/node_modules/three after `npm ci` there.
 target_compile_definitions(bathbench_report PRIVATE BATHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "reports/html/record_fields.hpp"
+#include "reports/results/statistics.hpp"
 
 namespace bathbench::report {
 namespace {
@@ -84,11 +85,11 @@ std::vector<FrontPoint> front_points(const json& results) {
   for (const std::string& key : order) {
     Pooled& q = pooled.at(key);
     q.p.frames = static_cast<int>(q.gaps.size());
-    q.p.accuracy_mm = finite_median(q.gaps);
-    q.p.accuracy_p95_mm = finite_percentile(q.gaps, 0.95);
+    q.p.accuracy_mm = results::finite_median(q.gaps);
+    q.p.accuracy_p95_mm = results::finite_percentile(q.gaps, 0.95);
     q.p.success = q.p.records > 0 ? double(q.within) / q.p.records : NAN;
-    q.p.latency_median_s = finite_median(q.latencies);
-    q.p.latency_p99_s = finite_percentile(q.latencies, 0.99);
+    q.p.latency_median_s = results::finite_median(q.latencies);
+    q.p.latency_p99_s = results::finite_percentile(q.latencies, 0.99);
     points.push_back(q.p);
   }
   for (FrontPoint& p : points) {

@@ -1,6 +1,6 @@
 #pragma once
 // Reading a result record's fields in the report's charts and summarising them: a missing or
-// non-number value is NaN, and the summaries leave NaN out.
+// non-number value is NaN (reports/results/statistics.hpp summarises them, leaving NaN out).
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -10,10 +10,5 @@ namespace bathbench::report {
 double record_number(const nlohmann::json& record, const char* key);
 /// The record's array at `key` as numbers (null entries NaN); empty when missing.
 std::vector<double> record_series(const nlohmann::json& record, const char* key);
-
-/// Median of the finite values, NaN for none.
-double finite_median(std::vector<double> values);
-/// Nearest-rank percentile (share 0..1) of the finite values, NaN for none.
-double finite_percentile(std::vector<double> values, double share);
 
 }  // namespace bathbench::report

@@ -17,6 +17,7 @@
 #include "reports/html/session_charts.hpp"
 #include "reports/html/svg_chart.hpp"
 #include "reports/html/viewer.hpp"
+#include "reports/results/statistics.hpp"
 
 namespace bathbench::report {
 namespace {
@@ -122,7 +123,7 @@ std::vector<double> numbers(const std::vector<const json*>& runs, const std::str
 BarValue median_bar(const std::vector<const json*>& runs, const std::string& key) {
   const auto v = numbers(runs, key);
   if (v.empty()) return {};
-  return {finite_median(v), *std::min_element(v.begin(), v.end()),
+  return {results::finite_median(v), *std::min_element(v.begin(), v.end()),
           *std::max_element(v.begin(), v.end())};
 }
 
@@ -173,7 +174,7 @@ std::string charts_section(const Grouped& g) {
       const auto it = g.cells.find({p, v});
       if (it != g.cells.end()) all.insert(all.end(), it->second.begin(), it->second.end());
     }
-    total.reference.push_back(finite_median(numbers(all, "floor_rmse_mm")));
+    total.reference.push_back(results::finite_median(numbers(all, "floor_rmse_mm")));
   }
   double shared = 0.0;
   for (const auto& c : axes) shared = std::max(shared, nice_axis_max(c));
@@ -205,8 +206,8 @@ std::string derived_tables(const Grouped& g) {
       const auto it = g.cells.find({p, v});
       const auto none = std::vector<const json*>{};
       const auto& runs = it == g.cells.end() ? none : it->second;
-      s << "<td class=\"num\">" << fixed(finite_median(numbers(runs, "runtime_s")), 3)
-        << "</td><td class=\"num\">" << fixed(finite_median(numbers(runs, "rmse_mm")), 2)
+      s << "<td class=\"num\">" << fixed(results::finite_median(numbers(runs, "runtime_s")), 3)
+        << "</td><td class=\"num\">" << fixed(results::finite_median(numbers(runs, "rmse_mm")), 2)
         << "</td>";
     }
     s << "</tr>\n";

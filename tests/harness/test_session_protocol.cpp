@@ -2,6 +2,7 @@
 // scored, the baselines beside the backend, the realtime clock missing frames while a backend is
 // busy, the ideal clock deterministic, Table 4, and the suite's session options checked.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <ctime>
 #include <filesystem>
@@ -26,7 +27,10 @@ const std::string kSuiteFile = std::string(BATHBENCH_SOURCE_DIR) + "/scenarios/s
 // A 0.4 s session at full resolution (segmentation needs the real pixel density): a 10-degree
 // tilt over 0.3 s, 13 frames at 30 fps.
 std::string session_file() {
-  const fs::path path = fs::temp_directory_path() / "bathbench_test_session.json";
+  // One file per process: ctest runs this binary's tests in parallel processes, and a rewrite
+  // (truncate, then write) under another test's reader made it see a truncated file.
+  const fs::path path = fs::temp_directory_path() /
+                        ("bathbench_test_session_" + std::to_string(::getpid()) + ".json");
   std::ofstream(path) << R"({"format": "bathbench.session/1", "name": "short", "subject": "s1",
       "body": "procedural", "seed": 3, "fps": 30.0, "start_hold_s": 0.1,
       "segments": [{"posture": "tilt", "amplitude_deg": 10.0, "duration_s": 0.3}],
@@ -70,7 +74,8 @@ void expect_consistent(const json& r) {
 }
 
 TEST(SessionProtocol, ScoresEveryFrameBesideTheBaselinesOnBothClocks) {
-  const fs::path out = fs::temp_directory_path() / "bathbench_test_session_protocol";
+  const fs::path out =
+      fs::temp_directory_path() / ("bathbench_test_session_protocol_" + std::to_string(::getpid()));
   fs::remove_all(out);
   RunOptions options;
   options.progress = false;
@@ -119,6 +124,7 @@ TEST(SessionProtocol, ScoresEveryFrameBesideTheBaselinesOnBothClocks) {
                    ? 1
                    : 0;
   EXPECT_EQ(figures, 5);
+  fs::remove_all(out);
 }
 
 // Identity after spending `cpu_s` of CPU time: a registration that takes that long (and, with
