@@ -19,7 +19,7 @@ target_sources(bathbench_registration PRIVATE
   o3d_common.cpp o3d_ransac_icp.cpp o3d_fgr_icp.cpp o3d_p2plane.cpp)
 # Issue 19: the non-rigid backend (Eigen only: its sparse LDLT), its graph and its fit.
 target_sources(bathbench_registration PRIVATE
-  deformation_graph.cpp embedded_deformation.cpp nonrigid_graph.cpp)
+  deformation_graph.cpp embedded_deformation.cpp nonrigid_reference.cpp nonrigid_graph.cpp)
 # exec (issue 18 item 3): a user's command per registration, the clouds exchanged as PCD files.
 target_sources(bathbench_registration PRIVATE exec_process.cpp exec_answer.cpp exec.cpp)
 target_link_libraries(bathbench_registration PRIVATE bathbench_io nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 namespace bathbench {
@@ -85,24 +86,29 @@ class BlockMatrix {
 
 }  // namespace
 
-EmbeddedDeformationFit fit_embedded_deformation(DeformationGraph& graph,
-                                                const std::vector<Eigen::Vector3d>& points,
-                                                const std::vector<DeformationGraph::Skin>& skins,
-                                                const VoxelPlaneMap& map,
-                                                const EmbeddedDeformationSettings& s) {
-  if (points.size() != skins.size())
-    throw std::invalid_argument("embedded deformation: points and skins differ in number");
-  EmbeddedDeformationFit fit;
-  const int n = graph.size();
-  if (n == 0 || points.empty()) return fit;
-  const auto& g = graph.nodes();
-  const auto& edges = graph.edges();
-
-  BlockPattern pattern(n);
-  for (int j = 0; j < n; ++j) pattern.index(j, j);  // ids 0..n-1: the diagonal blocks
+// What depends on the graph and the skinning only: the blocks each point and edge touch, H's
+// slots and the LDLT's symbolic analysis (its fill-reducing ordering).
+struct EmbeddedDeformationSolver::Cache {
+  explicit Cache(int nodes) : pattern(nodes) {}
+  BlockPattern pattern;
   std::vector<std::array<int, DeformationGraph::kMaxSkin * DeformationGraph::kMaxSkin>>
-      point_blocks(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
+      point_blocks;
+  std::vector<int> edge_block;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper> ldlt;
+  BlockMatrix H;
+  bool analysed = false;
+};
+
+EmbeddedDeformationSolver::EmbeddedDeformationSolver(
+    const DeformationGraph& graph, const std::vector<DeformationGraph::Skin>& skins)
+    : nodes_(graph.size()), cache_(std::make_unique<Cache>(graph.size())) {
+  const auto& edges = graph.edges();
+  BlockPattern& pattern = cache_->pattern;
+  auto& point_blocks = cache_->point_blocks;
+  auto& edge_block = cache_->edge_block;
+  for (int j = 0; j < nodes_; ++j) pattern.index(j, j);  // ids 0..n-1: the diagonal blocks
+  point_blocks.resize(skins.size());
+  for (std::size_t i = 0; i < skins.size(); ++i) {
     const auto& sk = skins[i];
     for (int a = 0; a < sk.n; ++a) {
       for (int b = 0; b < sk.n; ++b) {
@@ -111,16 +117,36 @@ EmbeddedDeformationFit fit_embedded_deformation(DeformationGraph& graph,
       }
     }
   }
-  std::vector<int> edge_block(edges.size());
+  edge_block.resize(edges.size());
   for (std::size_t e = 0; e < edges.size(); ++e)
     edge_block[e] =
         pattern.index(std::min(edges[e].from, edges[e].to), std::max(edges[e].from, edges[e].to));
+}
+
+EmbeddedDeformationSolver::~EmbeddedDeformationSolver() = default;
+
+EmbeddedDeformationFit EmbeddedDeformationSolver::fit(
+    DeformationGraph& graph, const std::vector<Eigen::Vector3d>& points,
+    const std::vector<DeformationGraph::Skin>& skins, const VoxelPlaneMap& map,
+    const EmbeddedDeformationSettings& s) {
+  if (points.size() != skins.size() || points.size() != cache_->point_blocks.size() ||
+      graph.size() != nodes_ || graph.edges().size() != cache_->edge_block.size())
+    throw std::invalid_argument(
+        "embedded deformation: points, skins or graph differ from the "
+        "solver's");
+  EmbeddedDeformationFit fit;
+  const int n = graph.size();
+  if (n == 0 || points.empty()) return fit;
+  const auto& g = graph.nodes();
+  const auto& edges = graph.edges();
+  const BlockPattern& pattern = cache_->pattern;
+  const auto& point_blocks = cache_->point_blocks;
+  const auto& edge_block = cache_->edge_block;
   const double lambda =
       s.smoothness * static_cast<double>(points.size()) / static_cast<double>(edges.size());
 
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper> ldlt;
-  BlockMatrix H;
-  bool analysed = false;
+  auto& ldlt = cache_->ldlt;
+  BlockMatrix& H = cache_->H;
   std::vector<Matrix6d> blocks(pattern.size());
   Eigen::VectorXd rhs(6 * n);
   std::vector<Vector6d> jac(DeformationGraph::kMaxSkin);
@@ -179,9 +205,9 @@ EmbeddedDeformationFit fit_embedded_deformation(DeformationGraph& graph,
     for (int j = 0; j < n; ++j) diag += blocks[j].trace();
     const double mu = s.damping * diag / (6.0 * n) + 1e-12;
     H.assemble(pattern, blocks, mu, n);
-    if (!analysed) {
+    if (!cache_->analysed) {
       ldlt.analyzePattern(H.H());
-      analysed = true;
+      cache_->analysed = true;
     }
     ldlt.factorize(H.H());
     if (ldlt.info() != Eigen::Success) break;
@@ -202,6 +228,18 @@ EmbeddedDeformationFit fit_embedded_deformation(DeformationGraph& graph,
     if (largest < s.step_epsilon_m && it >= s.coarse_iterations) break;
   }
   return fit;
+}
+
+EmbeddedDeformationFit fit_embedded_deformation(DeformationGraph& graph,
+                                                const std::vector<Eigen::Vector3d>& points,
+                                                const std::vector<DeformationGraph::Skin>& skins,
+                                                const VoxelPlaneMap& map,
+                                                const EmbeddedDeformationSettings& s) {
+  if (points.size() != skins.size())
+    throw std::invalid_argument("embedded deformation: points and skins differ in number");
+  if (graph.size() == 0 || points.empty()) return EmbeddedDeformationFit{};
+  EmbeddedDeformationSolver solver(graph, skins);
+  return solver.fit(graph, points, skins, map, s);
 }
 
 }  // namespace bathbench

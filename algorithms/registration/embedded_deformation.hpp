@@ -5,6 +5,7 @@
 // x'_i, re-found every iteration) with Geman-McClure weights, the regulariser Sumner et al.'s
 // E_reg, e_jk = R_j (g_k - g_j) + g_j + t_j - (g_k + t_k), which keeps neighbouring nodes
 // moving as one rigid piece (as-rigid-as-possible). Each step is one sparse LDLT solve.
+#include <memory>
 #include <vector>
 
 #include "algorithms/registration/deformation_graph.hpp"
@@ -30,7 +31,30 @@ struct EmbeddedDeformationFit {
   double rmse_m = 0.0;  ///< [m] point-to-plane RMSE of those partners
 };
 
-/// `points` are already in the target's frame (moved by the rigid estimate); `skins` their
+/// The fit for one graph and skinning, called again for new targets (the reference back of a
+/// session registered onto each frame): the block pattern, H's layout and the LDLT's symbolic
+/// analysis are made once, on the first fit. A fit gives the same bits as
+/// fit_embedded_deformation() with the same graph, points, skins, map and settings.
+class EmbeddedDeformationSolver {
+ public:
+  EmbeddedDeformationSolver(const DeformationGraph& graph,
+                            const std::vector<DeformationGraph::Skin>& skins);
+  ~EmbeddedDeformationSolver();
+  EmbeddedDeformationSolver(const EmbeddedDeformationSolver&) = delete;
+  EmbeddedDeformationSolver& operator=(const EmbeddedDeformationSolver&) = delete;
+  /// As fit_embedded_deformation(); throws std::invalid_argument when `graph` (its node and edge
+  /// counts) or the number of points differ from the construction's.
+  EmbeddedDeformationFit fit(DeformationGraph& graph, const std::vector<Eigen::Vector3d>& points,
+                             const std::vector<DeformationGraph::Skin>& skins,
+                             const VoxelPlaneMap& map, const EmbeddedDeformationSettings& settings);
+
+ private:
+  struct Cache;
+  int nodes_ = 0;
+  std::unique_ptr<Cache> cache_;
+};
+
+/// `points` are already in the graph's frame (moved by the rigid estimate); `skins` their
 /// graph skinning. The graph's node transforms are updated in place.
 EmbeddedDeformationFit fit_embedded_deformation(DeformationGraph& graph,
                                                 const std::vector<Eigen::Vector3d>& points,

@@ -6,6 +6,9 @@
 // that motion over the source's voxel points, so the rigid metrics see the deformation's best
 // rigid summary. No outline cue (boundary, spine groove, scapulae) is used explicitly: the
 // grooves and bumps only enter through the target's plane normals.
+// With `reuse_reference` a call whose source is the last call's (same size and coordinate hash)
+// onto a new target reuses the graph built on that reference back (nonrigid_reference.hpp) and
+// starts from its last accepted deformation: a session registering every frame onto frame 0.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <memory>
@@ -14,6 +17,7 @@
 #include "algorithms/registration/deformation_graph.hpp"
 #include "algorithms/registration/embedded_deformation.hpp"
 #include "algorithms/registration/fast_track_map.hpp"
+#include "algorithms/registration/nonrigid_reference.hpp"
 #include "algorithms/registration/regional.hpp"
 #include "algorithms/registration/registry.hpp"
 #include "algorithms/registration/stopwatch.hpp"
@@ -40,6 +44,15 @@ struct NonrigidGraphSettings {
   double max_deformation_m = 0.05;
   /// a deformation fit with a smaller share of source points on a target plane is discarded
   double min_overlap = 0.5;
+  /// The same source as the last call onto a new target (a session with dynamic.chain = false):
+  /// reuse its graph, skinning and solver pattern, built in the source's own frame, and start
+  /// from the last accepted node transforms moved by the guess. Other calls are unchanged.
+  bool reuse_reference = false;
+  /// On such a call, run the `rigid` backend too and start from its T (else from the guess; the
+  /// rigid backend runs only when there is no accepted deformation to start from).
+  bool reference_rigid = false;
+  int reference_iterations = 5;         ///< Gauss-Newton steps of a warm-started reference call
+  int reference_coarse_iterations = 2;  ///< ... of them on the coarse plane level
 };
 
 class NonrigidGraphBackend final : public Backend, public LocalMotion {
@@ -74,6 +87,16 @@ class NonrigidGraphBackend final : public Backend, public LocalMotion {
                "a fit moving a point farther than this from the rigid estimate is discarded");
     table_.add("min_overlap", &s_.min_overlap, "", {0.0, 1.0},
                "a fit with a smaller share of source points within gate_m of a plane is discarded");
+    table_.add("reuse_reference", &s_.reuse_reference,
+               "a call with the last call's source (size and coordinate hash) onto a new target "
+               "reuses that reference's graph and starts from its last accepted deformation");
+    table_.add("reference_rigid", &s_.reference_rigid,
+               "such a call also runs the rigid backend for its start (else the guess moves the "
+               "last accepted deformation)");
+    table_.add("reference_iterations", &s_.reference_iterations, "", {1, 1000},
+               "Gauss-Newton steps of a warm-started reference call");
+    table_.add("reference_coarse_iterations", &s_.reference_coarse_iterations, "", {0, 1000},
+               "the first of those steps on the coarsest plane level");
   }
   std::string name() const override { return "nonrigid_graph"; }
   std::string label() const override { return "Deformation graph (ours, non-rigid)"; }
@@ -90,9 +113,43 @@ class NonrigidGraphBackend final : public Backend, public LocalMotion {
 
   RegistrationResult align_impl(const Cloud& source, const Cloud& target,
                                 const Eigen::Isometry3d& T_guess) override {
-    graph_ = DeformationGraph();
-    T0_ = T_guess;
-    Stopwatch total;
+    if (!s_.reuse_reference) {
+      reference_.reset();
+      return align_fresh(source, target, T_guess);
+    }
+    // A repeat of the last call (the same source onto the same target: a pair's repeats, a
+    // track's warm-up) is computed afresh, so that it gives the same bits as the first.
+    const CloudDigest source_digest = digest_of(source), target_digest = digest_of(target);
+    const ReferenceKey key = reference_key();
+    const bool same_source = source_digest == last_source_ && key == last_key_;
+    const bool new_target = target_digest != last_target_;
+    last_source_ = source_digest;
+    last_target_ = target_digest;
+    last_key_ = key;
+    if (!same_source) reference_.reset();
+    if (same_source && new_target) {
+      if (!reference_) reference_ = make_reference(source);
+      if (reference_) return align_onto_reference(source, target, T_guess);
+    }
+    return align_fresh(source, target, T_guess);
+  }
+
+ private:
+  // The settings a ReferenceGraph is built with: another value is another reference.
+  struct ReferenceKey {
+    double voxel_m = 0.0, spacing_m = 0.0;
+    int neighbours = 0, skin = 0;
+    bool operator==(const ReferenceKey& o) const {
+      return voxel_m == o.voxel_m && spacing_m == o.spacing_m && neighbours == o.neighbours &&
+             skin == o.skin;
+    }
+  };
+  ReferenceKey reference_key() const {
+    return {s_.source_voxel_m, s_.graph.node_spacing_m, s_.graph.node_neighbours,
+            s_.graph.skin_nodes};
+  }
+
+  Backend& rigid_backend() {
     if (!rigid_ || rigid_name_ != s_.rigid || rigid_model_ != s_.rigid_model) {
       rigid_ = make_backend(s_.rigid);
       rigid_name_ = s_.rigid;
@@ -102,7 +159,113 @@ class NonrigidGraphBackend final : public Backend, public LocalMotion {
       if (s_.rigid == "fast_track")
         rigid_->settings().set("model", s_.rigid_model ? "true" : "false");
     }
-    RegistrationResult result = rigid_->align(source, target, T_guess);
+    return *rigid_;
+  }
+
+  // The graph on the source's own voxels, or nullptr for a patch with too few nodes (every call
+  // then takes the fresh path, whose rigid answer stands).
+  std::unique_ptr<ReferenceGraph> make_reference(const Cloud& source) const {
+    Points finite;
+    for (const auto& p : source.points) {
+      if (p.allFinite()) finite.push_back(p);
+    }
+    std::vector<Eigen::Vector3d> points;
+    for (const auto& p : voxel_centroids(finite, s_.source_voxel_m))
+      points.push_back(p.cast<double>());
+    if (!enough_nodes(points)) return nullptr;
+    return std::make_unique<ReferenceGraph>(std::move(points), s_.graph);
+  }
+
+  // The source is the reference (its graph built): from the last accepted deformation moved by
+  // guess * T_accepted^-1 (its rigid summary then equals the guess), or from the rigid backend's
+  // T when there is none (or reference_rigid); a warm start whose fit is discarded is tried
+  // again from the rigid backend's T, and when that fails too the rigid answer stands.
+  RegistrationResult align_onto_reference(const Cloud& source, const Cloud& target,
+                                          const Eigen::Isometry3d& T_guess) {
+    Stopwatch total;
+    Stopwatch watch;
+    graph_ = DeformationGraph();
+    ReferenceGraph& ref = *reference_;
+    Points tgt;
+    for (const auto& p : target.points) {
+      if (p.allFinite()) tgt.push_back(p);
+    }
+    const VoxelPlaneMap map(tgt, target.sensor_origin, s_.map);
+    const double map_s = watch.lap();
+    bool warm = ref.warm() && !s_.reference_rigid;
+    RegistrationResult result;
+    std::string rigid_status;
+    for (;;) {
+      Eigen::Isometry3d T_start = T_guess;
+      if (warm) {
+        ref.start_warm(T_guess * ref.T_accepted().inverse());
+        result.converged = true;
+        result.iterations = 0;
+      } else {
+        result = rigid_backend().align(source, target, T_guess);
+        rigid_status = result.status;
+        T_start = result.T_target_source;
+        ref.start_rigid(T_start);
+      }
+      watch.lap();
+      EmbeddedDeformationSettings fit_s = s_.fit;
+      if (warm) {
+        fit_s.iterations = s_.reference_iterations;
+        fit_s.coarse_iterations = s_.reference_coarse_iterations;
+      }
+      const auto& points = ref.points();
+      const EmbeddedDeformationFit fit =
+          ref.solver().fit(ref.graph(), points, ref.skins(), map, fit_s);
+      double largest = 0.0;
+      Eigen::Matrix3Xd from(3, points.size()), to(3, points.size());
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const Eigen::Vector3d x = ref.graph().warp(points[i], ref.skins()[i]);
+        largest = std::max(largest, (x - T_start * points[i]).norm());
+        from.col(static_cast<Eigen::Index>(i)) = points[i];
+        to.col(static_cast<Eigen::Index>(i)) = x;
+      }
+      const double share = static_cast<double>(fit.inliers) / static_cast<double>(points.size());
+      result.n_source = static_cast<int>(points.size());
+      result.n_target = static_cast<int>(tgt.size());
+      result.stages.normals_s += map_s;
+      result.stages.fine_s += watch.lap();
+      if (share >= s_.min_overlap && largest <= s_.max_deformation_m) {
+        result.T_target_source = Eigen::Isometry3d(Eigen::umeyama(from, to, false));
+        ref.accept(result.T_target_source);
+        graph_ = ref.graph();
+        T0_ = Eigen::Isometry3d::Identity();  // the node transforms carry the rigid motion
+        result.fitness_m = fit.rmse_m;
+        result.iterations += fit.iterations;
+        result.converged = true;
+        result.status = "ok";
+        break;
+      }
+      if (warm) {  // the last deformation was no start for this frame: the rigid backend's T
+        warm = false;
+        continue;
+      }
+      ref.forget();
+      T0_ = result.T_target_source;  // the rigid answer stands, as on the fresh path
+      if (result.converged) {
+        result.status = "ok";
+      } else {
+        result.status = "rigid: " + rigid_status + "; deformation: inlier share " +
+                        std::to_string(share) + ", largest move " + std::to_string(largest) + " m";
+      }
+      break;
+    }
+    result.stages.total_s = total.seconds();
+    return result;
+  }
+
+  // Today's call (issue 19 before the reuse): the rigid start, the graph on the T0-moved
+  // source, the fit from zero deformation.
+  RegistrationResult align_fresh(const Cloud& source, const Cloud& target,
+                                 const Eigen::Isometry3d& T_guess) {
+    graph_ = DeformationGraph();
+    T0_ = T_guess;
+    Stopwatch total;
+    RegistrationResult result = rigid_backend().align(source, target, T_guess);
     // A rigid fit that stopped at its iteration cap on a bending back is still a start; only a
     // non-finite or non-rigid one is not (the output guard returned the guess for it then).
     const std::string rigid_status = result.status;
@@ -158,7 +321,6 @@ class NonrigidGraphBackend final : public Backend, public LocalMotion {
     return result;
   }
 
- private:
   bool enough_nodes(const std::vector<Eigen::Vector3d>& points) const {
     Points as_float;
     for (const auto& p : points) as_float.push_back(p.cast<float>());
@@ -173,6 +335,10 @@ class NonrigidGraphBackend final : public Backend, public LocalMotion {
   bool rigid_model_ = false;
   Eigen::Isometry3d T0_ = Eigen::Isometry3d::Identity();
   DeformationGraph graph_;
+  // The last call's source and target and the graph settings then (reuse_reference only).
+  CloudDigest last_source_, last_target_;
+  ReferenceKey last_key_;
+  std::unique_ptr<ReferenceGraph> reference_;  // on last_source_, once it came twice
 };
 
 }  // namespace

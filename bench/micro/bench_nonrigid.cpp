@@ -9,6 +9,10 @@
 // changes settings. NR_DUMP=FILE writes each of those registrations' result bits (T, fitness,
 // iterations, a digest of move(p) over the source points) to FILE, to check that a speed-up
 // leaves the output unchanged.
+// BM_ReferenceStep: the session with dynamic.chain = false (issue 19): the back of frame 0 of
+// scenarios/sessions/arch_5s.json (30 fps; 0.5 s still, then the arch) registered onto frames
+// 1..40 in turn, the guess that of DynamicPath (the last step times the last T), one pass of the
+// 40 frames per repetition on a fresh backend; NR_SET as above (e.g. reuse_reference=true).
 // Run: build/bin/bench_nonrigid [--benchmark_filter=...] [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 
@@ -180,6 +184,61 @@ void BM_TrackStep(benchmark::State& state, const char* posture, const char* subj
   state.counters["align_impl_ms"] = 1e3 * sum.total_s / n;
 }
 
+// Frames 1..kReferenceFrames of the arch_5s session's backs, and frame 0's.
+constexpr int kReferenceFrames = 40;
+
+const std::vector<Cloud>& session_backs(const std::string& subject) {
+  static std::map<std::string, std::vector<Cloud>> cache;
+  if (auto it = cache.find(subject); it != cache.end()) return it->second;
+  std::vector<Cloud> backs;
+  const auto seq = make_synthetic_sequence(
+      std::string(BATHBENCH_SOURCE_DIR) + "/scenarios/sessions/arch_5s.json",
+      {"subject=" + subject});
+  for (int f = 0; f <= kReferenceFrames; ++f) {
+    const PointTable frame = seq->frame(f);
+    Cloud c;
+    for (std::size_t k = 0; k < frame.size(); ++k) {
+      if (frame.label[k] == kLabelBack && frame.xyz[k].allFinite())
+        c.points.push_back(frame.xyz[k]);
+    }
+    backs.push_back(std::move(c));
+  }
+  return cache.emplace(subject, std::move(backs)).first->second;
+}
+
+void BM_ReferenceStep(benchmark::State& state, const char* subject) {
+  const std::vector<Cloud>& backs = session_backs(subject);
+  auto backend = make_backend("nonrigid_graph");
+  apply_env_settings(*backend);
+  Eigen::Isometry3d T_total = Eigen::Isometry3d::Identity(), step = T_total;
+  int k = 1;
+  StageTimes sum;
+  double iterations = 0.0;
+  for (auto _ : state) {
+    // DynamicPath::update with chain = false: guess = last step * T_total, the step T T_total^-1.
+    const RegistrationResult r = backend->align(backs[0], backs[k], step * T_total);
+    benchmark::DoNotOptimize(r.T_target_source.data());
+    step = r.T_target_source * T_total.inverse();
+    T_total = r.T_target_source;
+    T_total.linear() = Eigen::Quaterniond(T_total.linear()).normalized().toRotationMatrix();
+    sum.downsample_s += r.stages.downsample_s;
+    sum.normals_s += r.stages.normals_s;
+    sum.coarse_s += r.stages.coarse_s;
+    sum.fine_s += r.stages.fine_s;
+    sum.total_s += r.stages.total_s;
+    iterations += r.iterations;
+    k = k % kReferenceFrames + 1;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["points"] = static_cast<double>(backs[0].points.size());
+  state.counters["iterations"] = iterations / n;
+  state.counters["downsample_ms"] = 1e3 * sum.downsample_s / n;
+  state.counters["normals_ms"] = 1e3 * sum.normals_s / n;
+  state.counters["coarse_ms"] = 1e3 * sum.coarse_s / n;
+  state.counters["fine_ms"] = 1e3 * sum.fine_s / n;
+  state.counters["align_impl_ms"] = 1e3 * sum.total_s / n;
+}
+
 // FNV-1a over the bytes of doubles: a digest of the per-point motion.
 std::uint64_t fnv(std::uint64_t h, const double* v, std::size_t n) {
   const auto* bytes = reinterpret_cast<const unsigned char*>(v);
@@ -238,6 +297,14 @@ BENCHMARK_CAPTURE(BM_TrackStep, twist_s1, "twist", "s1")
     ->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(BM_TrackStep, twist_s2, "twist", "s2")
     ->Iterations(10)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_ReferenceStep, arch5s_s1, "s1")
+    ->Iterations(kReferenceFrames)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_ReferenceStep, arch5s_s2, "s2")
+    ->Iterations(kReferenceFrames)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 #endif

@@ -26,8 +26,9 @@ const BackPatchSettings kPatch;
 // A smooth bend: the patch turns about the x axis through its centre by an angle growing with
 // height (±bend_deg at the top and bottom edges: ±15 mm at 3.4°), bulges toward the camera by a
 // sideways bow (bow_m at the centre column, 0 at the side edges), then moves rigidly.
-Eigen::Vector3d bent(const Eigen::Vector3d& p, const Eigen::Isometry3d& rigid) {
-  constexpr double kBendDeg = 3.4, kBowM = 0.006;
+Eigen::Vector3d bent(const Eigen::Vector3d& p, const Eigen::Isometry3d& rigid,
+                     double amount = 1.0) {
+  const double kBendDeg = 3.4 * amount, kBowM = 0.006 * amount;
   const Eigen::Vector3d centre = back_patch_centre(kPatch);
   const double angle = kBendDeg * M_PI / 180.0 * (p.y() - centre.y()) / (0.5 * kPatch.height_m);
   const double u = (p.x() - centre.x()) / (0.5 * kPatch.width_m);
@@ -67,6 +68,29 @@ std::vector<Eigen::Vector3d> grid() {
     }
   }
   return out;
+}
+
+struct BendFrames {
+  Cloud source, half, more, full;  // the patch; moved and bent by 1/2, 3/4 and all of the bend
+};
+
+BendFrames bend_frames() {
+  BendFrames f;
+  f.source = patch_cloud(41);
+  f.half = patch_cloud(43);
+  f.more = patch_cloud(45);
+  f.full = patch_cloud(44);
+  for (auto& p : f.half.points) p = bent(p.cast<double>(), small_motion(), 0.5).cast<float>();
+  for (auto& p : f.more.points) p = bent(p.cast<double>(), small_motion(), 0.75).cast<float>();
+  for (auto& p : f.full.points) p = bent(p.cast<double>(), small_motion()).cast<float>();
+  return f;
+}
+
+std::unique_ptr<Backend> with_reuse(bool on, int iterations = 5) {
+  auto backend = nonrigid();
+  backend->settings().set("reuse_reference", on ? "true" : "false");
+  backend->settings().set("reference_iterations", std::to_string(iterations));
+  return backend;
 }
 
 TEST(NonrigidGraph, IsListedAndHasALocalMotion) {
@@ -209,13 +233,20 @@ TEST(NonrigidGraph, RefusesBadInputClearlyWithoutCrashOrHang) {
       {"10 points", &few, &good, "source cloud has 10 finite points"},
       {"3 km from the origin", &huge, &huge, "beyond 1e+03 m"},
   };
-  for (const Case& c : cases) {
-    const std::string got = in_child([&] {
-      auto backend = nonrigid();
-      backend->align(*c.source, *c.target, Eigen::Isometry3d::Identity());
-    });
-    EXPECT_NE(got.find("invalid_argument"), std::string::npos) << c.what << ": " << got;
-    EXPECT_NE(got.find(c.expected), std::string::npos) << c.what << ": " << got;
+  for (const bool reuse : {false, true}) {
+    for (const Case& c : cases) {
+      const std::string got = in_child([&] {
+        auto backend = with_reuse(reuse);
+        // With reuse on, the bad call follows a good one with the same source when it has one.
+        if (reuse && c.source->points.size() > 100)
+          backend->align(*c.source, patch_cloud(4), Eigen::Isometry3d::Identity());
+        backend->align(*c.source, *c.target, Eigen::Isometry3d::Identity());
+      });
+      EXPECT_NE(got.find("invalid_argument"), std::string::npos)
+          << c.what << (reuse ? " (reuse)" : "") << ": " << got;
+      EXPECT_NE(got.find(c.expected), std::string::npos)
+          << c.what << (reuse ? " (reuse)" : "") << ": " << got;
+    }
   }
   auto backend = nonrigid();
   EXPECT_THROW(backend->settings().set("node_spacing_m", "0"), std::invalid_argument);
@@ -238,6 +269,88 @@ TEST(NonrigidGraph, SameInputSameBits) {
   EXPECT_EQ(std::memcmp(T[0].data(), T[1].data(), sizeof(T[0])), 0);
   for (std::size_t k = 0; k < moved[0].size(); ++k)
     ASSERT_EQ(std::memcmp(moved[0][k].data(), moved[1][k].data(), sizeof(moved[0][k])), 0);
+}
+
+// reuse_reference (a session registering every frame onto frame 0) on a bend growing from half to
+// full (the same rigid motion): the first call is a fresh one; the second, the same source onto a
+// new target, builds the graph on the source and starts from the rigid backend's T; the third
+// starts from the second's deformation and runs reference_iterations steps only. It must recover
+// the bend as well as a fresh fit of the full bend does: its error along the skin normal at most
+// 0.1 mm above the fresh fit's (which is ~0.5 mm: the patch's noise is 1 mm), and its motion
+// within the fresh fit's own normal error of the fresh motion along the normal, within 1 mm in all
+// (a smooth sheet leaves the motion along it barely observable: 2.2 mm of the fresh fit's error).
+TEST(NonrigidGraph, ReuseReferenceFollowsTheBendAsAFreshFitDoes) {
+  const BendFrames f = bend_frames();
+  const Eigen::Isometry3d truth = small_motion();
+  auto fresh = with_reuse(false);
+  const auto fresh_full = fresh->align(f.source, f.full, truth);
+  ASSERT_TRUE(fresh_full.converged) << fresh_full.status;
+  double fresh_normal_sq = 0.0;
+  for (const auto& p : grid()) {
+    fresh_normal_sq +=
+        std::pow((local_motion_of(*fresh)->move(p) - bent(p, truth)).dot(bent_normal(p, truth)), 2);
+  }
+  const double fresh_normal_mm = 1e3 * std::sqrt(fresh_normal_sq / grid().size());
+  for (const int iterations : {5, 2}) {
+    auto reuse = with_reuse(true, iterations);
+    const auto a = reuse->align(f.source, f.half, truth);
+    ASSERT_TRUE(a.converged) << a.status;
+    // The session's guess: the last T (a still patch: no step).
+    const auto b = reuse->align(f.source, f.more, a.T_target_source);
+    ASSERT_TRUE(b.converged) << b.status;
+    const auto c = reuse->align(f.source, f.full, b.T_target_source);
+    ASSERT_TRUE(c.converged) << c.status;
+    EXPECT_LE(c.iterations, iterations);  // the warm start alone, no rigid backend
+    double diff_sq = 0.0, diff_normal_sq = 0.0, normal_sq = 0.0;
+    for (const auto& p : grid()) {
+      const Eigen::Vector3d x = local_motion_of(*reuse)->move(p);
+      const Eigen::Vector3d n = bent_normal(p, truth);
+      const Eigen::Vector3d d = x - local_motion_of(*fresh)->move(p);
+      diff_sq += d.squaredNorm();
+      diff_normal_sq += std::pow(d.dot(n), 2);
+      normal_sq += std::pow((x - bent(p, truth)).dot(n), 2);
+    }
+    const auto rms_mm = [](double sq) { return 1e3 * std::sqrt(sq / grid().size()); };
+    std::printf(
+        "[ nonrigid ] reuse, %d steps: %.3f mm RMS from the fresh fit (normal %.3f), normal "
+        "error %.3f mm (fresh %.3f)\n",
+        iterations, rms_mm(diff_sq), rms_mm(diff_normal_sq), rms_mm(normal_sq), fresh_normal_mm);
+    EXPECT_LT(rms_mm(normal_sq), fresh_normal_mm + 0.1);
+    EXPECT_LT(rms_mm(diff_normal_sq), fresh_normal_mm);
+    EXPECT_LT(rms_mm(diff_sq), 1.0);
+    EXPECT_NE(std::memcmp(c.T_target_source.data(), fresh_full.T_target_source.data(),
+                          16 * sizeof(double)),
+              0);
+  }
+}
+
+// The cache is keyed on the source's coordinates: a source of the same size with one point moved
+// by 0.1 mm is another source, registered afresh (the bits of a fresh backend's call); so is a
+// repeat of the last call (the same source onto the same target: a pair's repeats).
+TEST(NonrigidGraph, ReuseReferenceIsInvalidatedByAChangedSource) {
+  const BendFrames f = bend_frames();
+  Cloud nudged = f.source;
+  nudged.points[nudged.points.size() / 2].z() += 1e-4f;
+  const Eigen::Isometry3d guess = small_motion();
+  auto reuse = with_reuse(true);
+  ASSERT_TRUE(reuse->align(f.source, f.half, small_motion()).converged);
+  const auto changed = reuse->align(nudged, f.full, guess);
+  const auto expected = with_reuse(false)->align(nudged, f.full, guess);
+  ASSERT_TRUE(expected.converged) << expected.status;
+  EXPECT_EQ(std::memcmp(changed.T_target_source.data(), expected.T_target_source.data(),
+                        16 * sizeof(double)),
+            0);
+  // A repeat gives the first call's bits, also after a reuse call.
+  auto again = with_reuse(true);
+  const auto a = again->align(f.source, f.half, small_motion());
+  const auto b = again->align(f.source, f.full, guess);  // a reuse call
+  const auto c = again->align(f.source, f.full, guess);  // its repeat: afresh
+  const auto fresh = with_reuse(false)->align(f.source, f.full, guess);
+  ASSERT_TRUE(a.converged && b.converged && c.converged);
+  EXPECT_NE(
+      std::memcmp(b.T_target_source.data(), fresh.T_target_source.data(), 16 * sizeof(double)), 0);
+  EXPECT_EQ(
+      std::memcmp(c.T_target_source.data(), fresh.T_target_source.data(), 16 * sizeof(double)), 0);
 }
 
 // rigid_model=true (fast_track's keyframe model for the rigid start): the first call of a track
