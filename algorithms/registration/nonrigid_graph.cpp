@@ -46,13 +46,16 @@ struct NonrigidGraphSettings {
   double min_overlap = 0.5;
   /// The same source as the last call onto a new target (a session with dynamic.chain = false):
   /// reuse its graph, skinning and solver pattern, built in the source's own frame, and start
-  /// from the last accepted node transforms moved by the guess. Other calls are unchanged.
-  bool reuse_reference = false;
+  /// from the last accepted node transforms moved by the guess. Other calls are unchanged. On by
+  /// default: on arch_5s (s1, s2, p02) onto frame 0 it was as accurate as the fresh fit (README).
+  bool reuse_reference = true;
   /// On such a call, run the `rigid` backend too and start from its T (else from the guess; the
   /// rigid backend runs only when there is no accepted deformation to start from).
   bool reference_rigid = false;
-  int reference_iterations = 5;         ///< Gauss-Newton steps of a warm-started reference call
-  int reference_coarse_iterations = 2;  ///< ... of them on the coarse plane level
+  /// Gauss-Newton steps of a warm-started reference call: its start is within a frame's motion
+  /// (millimetres at 30 fps) of the answer, inside the 6 mm finest cells, so no coarse step.
+  int reference_iterations = 2;
+  int reference_coarse_iterations = 0;  ///< ... of them on the coarse plane level
 };
 
 class NonrigidGraphBackend final : public Backend, public LocalMotion {
