@@ -3,7 +3,8 @@
 # the tree configures at every moment.
 set(BATHBENCH_PIPELINE_SOURCES)
 foreach(src point_grid preprocess back_segmentation regions polynomial_fit bathing_path
-            dynamic_path path_error segmentation_metrics scene_pipeline pipeline_settings)
+            dynamic_path path_check path_error segmentation_metrics scene_pipeline
+            pipeline_settings)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src}.cpp)
     list(APPEND BATHBENCH_PIPELINE_SOURCES ${src}.cpp)
   endif()

@@ -43,6 +43,7 @@ DynamicPath::DynamicPath(Backend& backend, const DynamicPathSettings& settings,
       first_(back0),
       reference_(std::move(back0)) {
   if (reference_.points.empty()) throw std::invalid_argument("DynamicPath: frame 0 has no back");
+  if (settings_.path_check) validate_path_check(settings_.check);  // before any frame
 }
 
 FrameUpdate DynamicPath::update(const Cloud& back) {
@@ -87,6 +88,11 @@ FrameUpdate DynamicPath::update(const Cloud& back) {
     reference_ = back;
     u.moved = true;
     u.status = "ok";
+    if (settings_.path_check) {  // the robot's own check: inside the timed update
+      u.check = check_path(path_, back, settings_.check);
+      u.path_checked = true;
+      u.path_flagged = u.check.flagged;
+    }
   }
   u.T_total = T_total_;
   return u;

@@ -2,14 +2,15 @@
 // Section 3.3: the dynamic path. Each new frame's back P_m is registered onto from the last
 // accepted frame's back (Eq. 20, P_m = T_{m-1,m} P_{m-1}), the transforms are chained (Eqs. 22-23,
 // T = prod T_{i-1,i}) and the preset path is moved with them (Eq. 21). A registration that fails
-// (status) or jumps further than the bounds leaves the path where it was and flags the frame.
-// Camera frame, metres.
+// (status) or jumps further than the bounds leaves the path where it was and flags the frame; a
+// moved path that the path check finds off the observed back flags it too. Camera frame, metres.
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
 #include "algorithms/cloud.hpp"
 #include "algorithms/pipeline/bathing_path.hpp"
+#include "algorithms/pipeline/path_check.hpp"
 #include "algorithms/registration/backend.hpp"
 
 namespace bathbench {
@@ -24,6 +25,10 @@ struct DynamicPathSettings {
   /// A backend with a local motion (algorithms/registration/regional.hpp) moves every path
   /// point by it instead of by the one rigid step (the back is not rigid); false: rigid always.
   bool local_motion = true;
+  /// Issue 15: check every moved path against the frame's observed back (path_check.hpp) and
+  /// flag the frame when a point is off the skin along its normal; false: no check (no cost).
+  bool path_check = true;
+  PathCheckSettings check;
 };
 
 struct FrameUpdate {
@@ -35,6 +40,13 @@ struct FrameUpdate {
   Eigen::Isometry3d T_step = Eigen::Isometry3d::Identity();   ///< T_{m,ref} proposed
   Eigen::Isometry3d T_total = Eigen::Isometry3d::Identity();  ///< T_{m,0} after this frame
   RegistrationResult registration;
+  /// The path check of the moved path (path_check.hpp); empty when the path did not move or
+  /// the check is off.
+  PathCheckResult check;
+  bool path_checked = false;  ///< the check ran on this frame
+  /// The path moved (it is the best estimate there is) but the check found it off the observed
+  /// back: the frame is flagged. Never true together with a refusal (the path did not move).
+  bool path_flagged = false;
 };
 
 class DynamicPath {
@@ -42,7 +54,8 @@ class DynamicPath {
   /// `preset_camera`: the path of frame 0 in the camera frame; `back0`: frame 0's back.
   DynamicPath(Backend& backend, const DynamicPathSettings& settings,
               std::vector<PathPoint> preset_camera, Cloud back0);
-  /// Registers the new frame's back; moves the path unless the step is rejected.
+  /// Registers the new frame's back; moves the path unless the step is rejected, then checks the
+  /// moved path against `back` (settings.path_check).
   FrameUpdate update(const Cloud& back);
   const std::vector<PathPoint>& path() const { return path_; }
   const Eigen::Isometry3d& T_total() const { return T_total_; }

@@ -66,6 +66,21 @@ SettingsTable pipeline_settings_table(ScenePipelineSettings& s) {
   t.add("dynamic.chain", &d.chain, "register onto the last frame (paper) or onto frame 0 (false)");
   t.add("dynamic.local_motion", &d.local_motion,
         "backends with a local motion (regional) move path points by it, not rigidly");
+  PathCheckSettings& k = d.check;
+  t.add("dynamic.path_check", &d.path_check,
+        "flag a frame whose moved path is off the observed back along the normal");
+  t.add("dynamic.check.normal_tolerance_m", &k.normal_tolerance_m, "m", {1e-4, 1.0},
+        "path check: the brush's normal tolerance");
+  t.add("dynamic.check.noise_margin_m", &k.noise_margin_m, "m", {0.0, 1.0},
+        "path check: taken off the tolerance for the plane fit's noise");
+  t.add("dynamic.check.radius_m", &k.radius_m, "m", {1e-4, 1.0},
+        "path check: plane fit cylinder radius");
+  t.add("dynamic.check.reach_m", &k.reach_m, "m", {1e-4, 1.0},
+        "path check: skin looked for this far along the normal");
+  t.add("dynamic.check.min_points", &k.min_points, "", {3, 100000},
+        "path check: fewer points in the cylinder is no skin");
+  t.add("dynamic.check.max_no_skin_share", &k.max_no_skin_share, "", {0.0, 1.0},
+        "path check: flag when more of the path has no skin under it");
   t.add("error.normal_tolerance_m", &s.error.normal_tolerance_m, "m", {1e-4, 1.0},
         "bristle length");
   t.add("error.tangential_tolerance_m", &s.error.tangential_tolerance_m, "m", {1e-4, 1.0},

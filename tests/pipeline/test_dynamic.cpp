@@ -69,10 +69,11 @@ Eigen::Isometry3d motion(double deg, const Eigen::Vector3d& axis, const Eigen::V
   return T;
 }
 
-Cloud back_cloud() {
+// A plane back at depth z: n x n points `step` apart.
+Cloud back_cloud(int n = 20, float step = 0.01f, float z = 0.9f) {
   Cloud c;
-  for (int i = 0; i < 20; ++i)
-    for (int j = 0; j < 20; ++j) c.points.emplace_back(0.01f * i, 0.01f * j, 0.9f);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) c.points.emplace_back(step * i, step * j, z);
   return c;
 }
 
@@ -178,6 +179,63 @@ TEST(DynamicPath, ALocalMotionMovesEachPointByItsOwnMotion) {
   EXPECT_NEAR(
       (plain.path()[2].position - (preset()[2].position + Eigen::Vector3d(0, 0.003, 0))).norm(), 0,
       1e-12);
+}
+
+// 2 mm grid over 0.2 x 0.2 m at depth z: dense enough for the path check.
+Cloud plane_back(double z) {
+  return back_cloud(101, 0.002f, static_cast<float>(z));
+}
+
+// preset() moved onto that plane at z = 0.9, inside its edges.
+std::vector<PathPoint> path_on_plane() {
+  std::vector<PathPoint> p = preset();
+  for (auto& q : p) q.position = Eigen::Vector3d(q.position.x() + 0.05, q.position.y() + 0.05, 0.9);
+  return p;
+}
+
+TEST(DynamicPath, APathLeftOffTheObservedBackIsFlaggedButStillMoves) {
+  // The backend reports no motion while the back comes toward the camera: the path moves (by
+  // identity, the best estimate there is), and the check measures how far behind the skin it is.
+  ScriptedBackend backend;
+  backend.script = {ok_result(Eigen::Isometry3d::Identity()),
+                    ok_result(Eigen::Isometry3d::Identity()),
+                    ok_result(Eigen::Isometry3d::Identity())};
+  DynamicPath dyn(backend, DynamicPathSettings{}, path_on_plane(), plane_back(0.9));
+  const FrameUpdate still = dyn.update(plane_back(0.9));
+  EXPECT_TRUE(still.moved && still.path_checked);
+  EXPECT_FALSE(still.path_flagged);
+  EXPECT_NEAR(still.check.max_m, 0.0, 1e-6);
+  const FrameUpdate near = dyn.update(plane_back(0.897));  // 3 mm: inside the bristles
+  EXPECT_TRUE(near.moved);
+  EXPECT_FALSE(near.path_flagged);
+  EXPECT_NEAR(near.check.max_m, 0.003, 1e-6);
+  const FrameUpdate off = dyn.update(plane_back(0.885));  // 15 mm: past them
+  EXPECT_TRUE(off.moved);
+  EXPECT_EQ(off.status, "ok");
+  EXPECT_TRUE(off.path_flagged);
+  EXPECT_EQ(off.check.n_over, 3);
+  EXPECT_NEAR(off.check.max_m, 0.015, 1e-6);
+}
+
+TEST(DynamicPath, ThePathCheckCanBeTurnedOffAndItsSettingsAreChecked) {
+  ScriptedBackend backend;
+  backend.script = {ok_result(Eigen::Isometry3d::Identity())};
+  DynamicPathSettings s;
+  s.path_check = false;
+  DynamicPath dyn(backend, s, preset(), plane_back(0.9));
+  const FrameUpdate u = dyn.update(plane_back(0.85));
+  EXPECT_TRUE(u.moved);
+  EXPECT_FALSE(u.path_checked);
+  EXPECT_FALSE(u.path_flagged);
+  EXPECT_TRUE(u.check.distance_m.empty());
+  s.path_check = true;
+  s.check.radius_m = 0.0;
+  try {
+    DynamicPath bad(backend, s, preset(), plane_back(0.9));
+    ADD_FAILURE() << "a zero radius was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("dynamic.check.radius_m"), std::string::npos);
+  }
 }
 
 }  // namespace
