@@ -2,8 +2,9 @@
 // Failure awareness (issue 15): does a method's own flag mark the frames whose path is out of the
 // brush tolerance, and does the path come back after it? A frame is flagged when the estimate in
 // use there came from a registration the method itself refused (its status was not ok, so the
-// dynamic path stayed where it was). Counted per scored frame of a session; the memory does not
-// grow with the session.
+// dynamic path stayed where it was) or whose moved path its path check found off the observed
+// back (algorithms/pipeline/path_check.hpp). Counted per scored frame of a session; the memory
+// does not grow with the session.
 #include <nlohmann/json.hpp>
 
 namespace bathbench::harness {

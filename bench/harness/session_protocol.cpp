@@ -26,8 +26,10 @@ struct Estimate {
   std::vector<PathPoint> path;                                // camera frame
   Eigen::Isometry3d T_total = Eigen::Isometry3d::Identity();  // T_{frame,0}
   double ready_s = 0.0;
-  int frame = 0;         // the frame it was registered on
-  bool flagged = false;  // the method refused that registration (the path stayed where it was)
+  int frame = 0;  // the frame it was registered on
+  /// The method refused that registration (the path stayed where it was), or its path check
+  /// found the moved path off the observed back (issue 15).
+  bool flagged = false;
   /// With a local motion (issue 19): frame 0's skin points (the truth's s_k) where the chained
   /// local motions put them; empty for a rigid backend, which T_total moves.
   Vectors tracked_truth;
@@ -146,11 +148,11 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
   ErrorHistogram points;  // every scored frame x path point
   FlagScore flag_score;
   std::vector<double> latencies, wall_latencies, lags;
-  json flagged_frames = json::array();
+  json flagged_frames = json::array(), path_flagged_frames = json::array();
   json times = json::array(), rmse = json::array(), normal_max = json::array(),
        within = json::array(), latency = json::array(), gt = json::array(), floor = json::array(),
-       used = json::array();
-  int registered = 0, missed = 0, flagged = 0, frames_out = 0, worst_frame = -1;
+       used = json::array(), check_max = json::array();
+  int registered = 0, missed = 0, flagged = 0, path_flagged = 0, frames_out = 0, worst_frame = -1;
   double worst_mm = 0.0, last_gap_mm = NAN, last_gt_mm = NAN;
   SessionKeyframes keyframes(info.frame_count, T_chair_camera);
   for (int j = 1; j < info.frame_count; ++j) {
@@ -195,6 +197,11 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
         ++flagged;
         flagged_frames.push_back(j);
       }
+      if (update.path_flagged) {  // moved, so never a refused frame too
+        ++path_flagged;
+        path_flagged_frames.push_back(j);
+      }
+      check_max.push_back(update.path_checked ? rounded(update.check.max_m * 1e3, 1e-3) : json());
       ++registered;
       latencies.push_back(cpu);
       wall_latencies.push_back(std::chrono::duration<double>(WallClock::now() - wall0).count());
@@ -210,7 +217,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
                  dynamic.T_total(),
                  t + (realtime ? cpu : 0.0),
                  j,
-                 !update.moved,
+                 !update.moved || update.path_flagged,
                  tracked ? *tracked : Vectors{}};
       if (realtime) {
         pending = std::move(e);
@@ -220,6 +227,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
       }
     } else {
       ++missed;
+      check_max.push_back(json());
     }
 
     // Score frame j with the path in use at its time.
@@ -265,6 +273,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
   record["frames_registered"] = registered;
   record["frames_missed"] = missed;
   record["frames_flagged"] = flagged;
+  record["frames_path_flagged"] = path_flagged;
   record["frames_out_of_tolerance"] = frames_out;
   record["within_tolerance"] = sums.n > 0 ? json(sums.n_within / sums.n) : json();
   record["time_out_of_tolerance_s"] = frames_out / info.fps;  // a frame period each
@@ -284,6 +293,8 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
   record["lag_median_s"] = median(lags);
   record["lag_max_s"] = percentile(lags, 1.0);
   record["flagged_frames"] = flagged_frames;
+  record["path_flagged_frames"] = path_flagged_frames;
+  record["path_check"] = s.dynamic.path_check;
   flag_score.write(record);
   record["point_error_histogram"] = points.to_json();
   record["frame_time_s"] = times;
@@ -294,6 +305,7 @@ json run_clock(const ProtocolContext& c, const ScenePipelineSettings& s, const s
   record["frame_gt_rmse_mm"] = gt;
   record["frame_floor_rmse_mm"] = floor;
   record["frame_estimate_of"] = used;
+  record["frame_path_check_max_mm"] = check_max;
   if (!c.out_dir.empty()) {
     const std::string onto = s.dynamic.chain ? "chain" : "first";
     const report::FigureLabel label{info.name, c.base.value("subject", ""),

@@ -56,8 +56,11 @@ Table session_table(const json& results) {
         "segmentation, registration and the path update per registered frame; the D455 "
         "gives a frame every 33 ms). `flags caught` is the share of the out-of-tolerance frames "
         "whose estimate the "
-        "method itself flagged (refused), `false alarms` the share of the frames within tolerance "
-        "it flagged, `recovery` the most frames from a flag until the path is back within "
+        "method itself flagged (it refused the registration, or its path check found the moved "
+        "path off the observed back along the normal), `false alarms` the share of the frames "
+        "within tolerance "
+        "it flagged (`flagged` counts the refused and the path-flagged frames apart), `recovery` "
+        "the most frames from a flag until the path is back within "
         "tolerance on an unflagged estimate (`never`: not by the session's end). `vs static` is "
         "the gain in within-tolerance share over "
         "the path that never moves (`identity`, the same on every clock), in percentage "
@@ -66,7 +69,8 @@ Table session_table(const json& results) {
      << "| session | subject | registers onto | clock | backend | within tolerance (%) | vs "
         "static (pp) | time out of tolerance (s) | worst frame RMSE (mm) | normal RMSE (mm) | "
         "tangential RMSE (mm) | drift (mm) | registered / missed | stride | latency median / "
-        "p99 / max (ms) | lag median / max (s) | flagged | flags caught (%) | false alarms (%) | "
+        "p99 / max (ms) | lag median / max (s) | flagged refused / path | flags caught (%) | false "
+        "alarms (%) | "
         "recovery (frames) | status |\n"
         "|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:"
         "|"
@@ -75,7 +79,8 @@ Table session_table(const json& results) {
          "vs_static_pp,time_out_of_tolerance_s,worst_frame_path_rmse_mm,path_normal_rmse_mm,"
          "path_tangential_rmse_mm,drift_mm,frames_scored,frames_registered,frames_missed,stride,"
          "latency_median_s,latency_p99_s,latency_max_s,lag_median_s,lag_max_s,frames_flagged,"
-         "flag_recall,false_alarm_rate,recovery_frames_max,flags_unrecovered,status\n";
+         "frames_path_flagged,flag_recall,false_alarm_rate,recovery_frames_max,flags_unrecovered,"
+         "status\n";
   for (const Group& g : groups) {
     const json* still = static_path.count(g) ? static_path.at(g) : nullptr;
     const double still_within = still != nullptr ? json_number(*still, "within_tolerance") : NAN;
@@ -110,7 +115,8 @@ Table session_table(const json& results) {
            << fixed(1e3 * json_number(*r, "latency_max_s"), 1) << " | "
            << fixed(json_number(*r, "lag_median_s"), 3) << " / "
            << fixed(json_number(*r, "lag_max_s"), 3) << " | "
-           << fixed(json_number(*r, "frames_flagged"), 0) << " | "
+           << fixed(json_number(*r, "frames_flagged"), 0) << " / "
+           << fixed(json_number(*r, "frames_path_flagged"), 0) << " | "
            << fixed(100.0 * json_number(*r, "flag_recall"), 1) << " | "
            << fixed(100.0 * json_number(*r, "false_alarm_rate"), 1) << " | " << recovery(*r)
            << " | " << json_text(*r, "status") << " |\n";
@@ -118,12 +124,26 @@ Table session_table(const json& results) {
             << (is_still ? "any" : clock) << "," << variant << "," << json_text(*r, "backend")
             << "," << (r->value("baseline", false) ? "true" : "false") << "," << csv_number(within)
             << "," << csv_number(gain);
-        for (const char* key :
-             {"time_out_of_tolerance_s", "worst_frame_path_rmse_mm", "path_normal_rmse_mm",
-              "path_tangential_rmse_mm", "drift_mm", "frames_scored", "frames_registered",
-              "frames_missed", "stride", "latency_median_s", "latency_p99_s", "latency_max_s",
-              "lag_median_s", "lag_max_s", "frames_flagged", "flag_recall", "false_alarm_rate",
-              "recovery_frames_max", "flags_unrecovered"}) {
+        for (const char* key : {"time_out_of_tolerance_s",
+                                "worst_frame_path_rmse_mm",
+                                "path_normal_rmse_mm",
+                                "path_tangential_rmse_mm",
+                                "drift_mm",
+                                "frames_scored",
+                                "frames_registered",
+                                "frames_missed",
+                                "stride",
+                                "latency_median_s",
+                                "latency_p99_s",
+                                "latency_max_s",
+                                "lag_median_s",
+                                "lag_max_s",
+                                "frames_flagged",
+                                "frames_path_flagged",
+                                "flag_recall",
+                                "false_alarm_rate",
+                                "recovery_frames_max",
+                                "flags_unrecovered"}) {
           csv << "," << csv_number(json_number(*r, key));
         }
         csv << ",\"" << json_text(*r, "status") << "\"\n";

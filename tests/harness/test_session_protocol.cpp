@@ -6,6 +6,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "bench/gate/results_file.hpp"
 #include "bench/harness/runner.hpp"
@@ -152,7 +153,7 @@ class BusyBackend : public Backend {
 };
 
 json run_busy_on(const SequenceSource& sequence, const Suite& suite, double cpu_s,
-                 bool refuse = false) {
+                 bool refuse = false, const Overrides& pipeline = {}) {
   BusyBackend backend(cpu_s, refuse);
   const ProtocolContext c{sequence,
                           backend,
@@ -164,20 +165,23 @@ json run_busy_on(const SequenceSource& sequence, const Suite& suite, double cpu_
                           [](const std::string&) {},
                           "",
                           nullptr,
-                          {}};
+                          pipeline};
   const auto records = run_session(c);
   EXPECT_EQ(records.size(), suite.session.clocks.size());
   return records.empty() ? json() : json(records);
 }
 
-json run_busy(const Suite& suite, double cpu_s, bool refuse = false) {
-  return run_busy_on(*make_synthetic_sequence(session_file()), suite, cpu_s, refuse);
+json run_busy(const Suite& suite, double cpu_s, bool refuse = false,
+              const Overrides& pipeline = {}) {
+  return run_busy_on(*make_synthetic_sequence(session_file()), suite, cpu_s, refuse, pipeline);
 }
 
 // Issue 15's failure awareness, on the ideal clock where every frame is scored with its own
-// registration: the flagged frames split into those out of tolerance and those within it.
+// registration: the flagged frames (refused, or moved and path-flagged: never both) split into
+// those out of tolerance and those within it.
 void expect_flags_add_up(const json& r) {
-  const int flagged = r.at("frames_flagged");
+  const int flagged = r.at("frames_flagged").get<int>() + r.at("frames_path_flagged").get<int>();
+  EXPECT_EQ(r.at("path_flagged_frames").size(), r.at("frames_path_flagged").get<std::size_t>());
   EXPECT_EQ(r.at("frames_out_flagged").get<int>() + r.at("frames_within_flagged").get<int>(),
             flagged);
   const int out = r.at("frames_out_of_tolerance");
@@ -209,11 +213,15 @@ TEST(SessionProtocol, AMethodThatRefusesEveryFrameFlagsThemAllAndNeverRecovers) 
   }
 }
 
-TEST(SessionProtocol, AMethodThatAcceptsEveryFrameRaisesNoFlag) {
-  const json r = run_busy(session_suite(R"({"clocks": ["ideal"]})", R"(["icp"])", "[]"), 0.0);
+TEST(SessionProtocol, AMethodThatAcceptsEveryFrameWithoutAPathCheckRaisesNoFlag) {
+  const json r = run_busy(session_suite(R"({"clocks": ["ideal"]})", R"(["icp"])", "[]"), 0.0, false,
+                          {{"dynamic.path_check", "false"}});
   ASSERT_TRUE(r.is_array());
   expect_flags_add_up(r[0]);
+  EXPECT_EQ(r[0].at("path_check"), false);
   EXPECT_EQ(r[0].at("frames_flagged"), 0);
+  EXPECT_EQ(r[0].at("frames_path_flagged"), 0);
+  for (const json& v : r[0].at("frame_path_check_max_mm")) EXPECT_TRUE(v.is_null());
   EXPECT_EQ(r[0].at("flag_episodes"), 0);
   EXPECT_EQ(r[0].at("flags_unrecovered"), 0);
   EXPECT_EQ(r[0].at("false_alarm_rate").is_null(),
@@ -221,6 +229,52 @@ TEST(SessionProtocol, AMethodThatAcceptsEveryFrameRaisesNoFlag) {
   if (!r[0].at("false_alarm_rate").is_null()) {
     EXPECT_EQ(r[0].at("false_alarm_rate").get<double>(), 0.0);
   }
+}
+
+// A session where the back bends away from a path that stays put (an identity "registration"
+// the method accepts every time): 20 degrees of arch over 0.4 s.
+std::string bending_session_file() {
+  const fs::path path = fs::temp_directory_path() / "bathbench_test_session_arch.json";
+  std::ofstream(path) << R"({"format": "bathbench.session/1", "name": "arch_short", "subject": "s1",
+      "body": "procedural", "seed": 4, "fps": 30.0, "start_hold_s": 0.1,
+      "segments": [{"posture": "arch", "amplitude_deg": 20.0, "duration_s": 0.4}]})";
+  return path.string();
+}
+
+TEST(SessionProtocol, ThePathCheckFlagsTheFramesWhereTheBackBendsAwayFromThePath) {
+  const json r = run_busy_on(*make_synthetic_sequence(bending_session_file()),
+                             session_suite(R"({"clocks": ["ideal"]})", R"(["icp"])", "[]"), 0.0);
+  ASSERT_TRUE(r.is_array());
+  const json& s = r[0];
+  expect_consistent(s);
+  expect_flags_add_up(s);
+  EXPECT_EQ(s.at("path_check"), true);
+  EXPECT_EQ(s.at("frames_flagged"), 0);  // nothing refused: every flag is the path check's
+  EXPECT_GT(s.at("frames_out_of_tolerance").get<int>(), 0);
+  EXPECT_GT(s.at("frames_path_flagged").get<int>(), 0);
+  // Frame by frame against the truth along the normal (frame_path_normal_max_mm): a frame
+  // clearly out (beyond 12 mm by three times the D455's 1.4 mm depth noise there) is flagged,
+  // one clearly in (below the 10.5 mm threshold by as much) is not. Frames in between may go
+  // either way, the check's noise decides.
+  std::set<int> flagged;
+  for (const json& j : s.at("path_flagged_frames")) flagged.insert(j.get<int>());
+  const json& truth = s.at("frame_path_normal_max_mm");
+  const json& seen = s.at("frame_path_check_max_mm");
+  int clear_out = 0, clear_in = 0;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const int frame = static_cast<int>(k) + 1;
+    const double normal_max = truth[k].get<double>();
+    ASSERT_FALSE(seen[k].is_null());
+    if (normal_max > 12.0 + 4.2) {
+      ++clear_out;
+      EXPECT_TRUE(flagged.count(frame)) << "frame " << frame << ": " << normal_max << " mm";
+    } else if (normal_max < 10.5 - 4.2) {
+      ++clear_in;
+      EXPECT_FALSE(flagged.count(frame)) << "frame " << frame << ": " << normal_max << " mm";
+    }
+  }
+  EXPECT_GT(clear_out, 0);
+  EXPECT_GT(clear_in, 0);
 }
 
 TEST(SessionProtocol, ABusyBackendMissesTheFramesThatArriveMeanwhile) {
