@@ -1,10 +1,12 @@
 // Google Benchmark of the per-frame pipeline stages on one synthetic D455 frame (848 x 480,
 // scenarios/postures/tilt.json, s1, frame 0): preprocessing (Section 2.1), back segmentation
-// (Section 3.1) and the preset path (Section 3.2). The camera delivers a frame every 33 ms.
+// (Section 3.1), the preset path (Section 3.2) and the path check of a moved path (issue 15; here
+// the preset path against the frame it was planned on). The camera delivers a frame every 33 ms.
 #include <benchmark/benchmark.h>
 
 #include "algorithms/pipeline/back_segmentation.hpp"
 #include "algorithms/pipeline/bathing_path.hpp"
+#include "algorithms/pipeline/path_check.hpp"
 #include "algorithms/pipeline/preprocess.hpp"
 #include "datasets/sequence/synthetic_sequence.hpp"
 
@@ -82,6 +84,26 @@ void BM_PlanBowPath(benchmark::State& state) {
   state.counters["path_points"] = static_cast<double>(n);
 }
 BENCHMARK(BM_PlanBowPath)->Unit(benchmark::kMillisecond);
+
+// The check DynamicPath::update runs on every moved path: a grid over the frame's back and a plane
+// fit per path point.
+void BM_PathCheck(benchmark::State& state) {
+  const Scene& s = scene();
+  const BathingPath path =
+      plan_bathing_path(s.back_chair, s.quadrant, s.T_chair_camera.translation(), PathSettings{});
+  Cloud back;
+  back.points = s.back_chair;
+  PathCheckResult r;
+  for (auto _ : state) {
+    r = check_path(path.points, back, PathCheckSettings{});
+    benchmark::DoNotOptimize(r.distance_m.data());
+  }
+  state.counters["path_points"] = static_cast<double>(path.points.size());
+  state.counters["back_points"] = static_cast<double>(back.points.size());
+  state.counters["max_mm"] = r.max_m * 1e3;
+  state.counters["no_skin"] = r.n_no_skin;
+}
+BENCHMARK(BM_PathCheck)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace bathbench
