@@ -22,6 +22,7 @@ from collections import defaultdict
 
 BASELINES = ("identity", "rigid_oracle")
 NEAR_MM = 2.0  # the perturbation protocol's default success_margin_mm
+TIE_MM = 0.2  # closer than this, two backends' order is not read as a ranking (one seed each)
 
 
 def fail(message):
@@ -165,6 +166,18 @@ def factor_table(title, levels, paired, note=""):
         verdict = "the same" if all(o == restricted[0] for o in restricted) else "NOT the same"
         print(f"  - order of the backends every level ran with the same settings "
               f"({', '.join(sorted(shared))}): {verdict} at every level")
+        medians = {lv.label: dict((b, m) for m, b in rankings[lv.label].get(protocol, []))
+                   for lv in levels}
+        flips = []
+        for a in sorted(shared):
+            for b in sorted(shared):
+                ahead = [lv for lv, d in medians.items() if d[b] - d[a] > TIE_MM]
+                behind = [lv for lv, d in medians.items() if d[a] - d[b] > TIE_MM]
+                if a < b and ahead and behind:
+                    flips.append(f"{a} vs {b}: " + ", ".join(
+                        f"{lv} {medians[lv][a]:.2f} / {medians[lv][b]:.2f}" for lv in medians))
+        print(f"  - pairs whose order flips by more than {TIE_MM} mm each way: "
+              + ("; ".join(flips) if flips else "none"))
     print()
 
 
