@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "algorithms/registration/registry.hpp"
@@ -211,8 +212,9 @@ TEST(Suite, BackendsFilterKeepsVariantsByVariantOrBackendName) {
 }
 
 TEST(Suite, ShippedSuitesParseAndNameExistingFilesAndBackends) {
-  for (const char* name : {"paper_tables.json", "smoke.json", "variants.json", "noise_ideal.json",
-                           "noise_d455.json", "noise_floor.json", "variants_exec.json"}) {
+  for (const char* name :
+       {"paper_tables.json", "smoke.json", "variants.json", "noise_ideal.json", "noise_d455.json",
+        "noise_floor.json", "variants_exec.json", "occlusion.json", "occlusion_none.json"}) {
     SCOPED_TRACE(name);
     Suite s = load_suite(kSuites + name, "out");
     expand_all_variants(s, backend_names());
@@ -244,6 +246,24 @@ TEST(Suite, ShippedSuitesParseAndNameExistingFilesAndBackends) {
   bool has_folder = false;
   for (const auto& sequence : smoke.sequences) has_folder = has_folder || !sequence.folder.empty();
   EXPECT_TRUE(has_folder);
+}
+
+// The occlusion suite's twin without the robot (reports/occlusion) differs from it only in its
+// name, description and sequence_set, so the two runs compare like with like.
+TEST(Suite, OcclusionTwinDiffersOnlyInTheRobot) {
+  auto read = [](const std::string& name) {
+    std::ifstream in(kSuites + name);
+    return json::parse(in);
+  };
+  json with = read("occlusion.json");
+  json without = read("occlusion_none.json");
+  EXPECT_EQ(with["sequence_set"], json({{"occluder.enabled", true}}));
+  EXPECT_EQ(without["sequence_set"], json::object());
+  for (const char* key : {"name", "description", "sequence_set"}) {
+    with.erase(key);
+    without.erase(key);
+  }
+  EXPECT_EQ(with, without);
 }
 
 TEST(Shard, SlicesPartitionTheMatrix) {
