@@ -121,7 +121,8 @@ def factor_table(title, levels, paired, note=""):
     if note:
         print(f"\n{note}")
     print()
-    keys = sorted(set.union(*(lv.keys() for lv in levels)),
+    # Only what every level ran: a backend missing at one level has no change to show.
+    keys = sorted(set.intersection(*(lv.keys() for lv in levels)),
                   key=lambda k: (k[0], k[1] in BASELINES, k[1]))
     head = " | ".join(f"{lv.label}" for lv in levels)
     print(f"| protocol | backend | {head} | change (last − first) | settings |")
@@ -131,14 +132,9 @@ def factor_table(title, levels, paired, note=""):
     for key in keys:
         common = None
         if paired:
-            sets = [set(lv.sequences(key)) for lv in levels if key in lv.keys()]
-            common = set.intersection(*sets) if sets else set()
+            common = set.intersection(*(set(lv.sequences(key)) for lv in levels))
         cells, medians = [], []
         for lv in levels:
-            if key not in lv.keys():
-                cells.append("not run")
-                medians.append(None)
-                continue
             m = lv.median(key, common)
             medians.append(m)
             cells.append(f"{fmt(m)} ({lv.count(key)})")
@@ -146,7 +142,7 @@ def factor_table(title, levels, paired, note=""):
                 rankings[lv.label].setdefault(key[0], []).append((m, key[1]))
         change = (fmt(medians[-1] - medians[0])
                   if medians[0] is not None and medians[-1] is not None else "–")
-        settings = settings_difference([lv.settings[key] for lv in levels if key in lv.keys()])
+        settings = settings_difference([lv.settings[key] for lv in levels])
         if settings != "same":
             changed.add(key)
         print(f"| {key[0]} | {key[1]} | {' | '.join(cells)} | {change} | {settings} |")
