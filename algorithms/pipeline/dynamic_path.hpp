@@ -26,8 +26,10 @@ struct DynamicPathSettings {
   /// point by it instead of by the one rigid step (the back is not rigid); false: rigid always.
   bool local_motion = true;
   /// Issue 15: check every moved path against the frame's observed back (path_check.hpp) and
-  /// flag the frame when a point is off the skin along its normal; false: no check (no cost).
-  bool path_check = true;
+  /// flag the frame when a point is off the skin along its normal. Off by default: on arch_5s
+  /// it caught 76 % of the out-of-tolerance frames at 21-34 % false alarms and costs ~2 ms a
+  /// frame (scenarios/suites/path_check_session.json turns it on); false: no check, no cost.
+  bool path_check = false;
   PathCheckSettings check;
 };
 

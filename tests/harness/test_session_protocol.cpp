@@ -240,7 +240,8 @@ TEST(SessionProtocol, AMethodThatAcceptsEveryFrameWithoutAPathCheckRaisesNoFlag)
 // A session where the back bends away from a path that stays put (an identity "registration"
 // the method accepts every time): 20 degrees of arch over 0.4 s.
 std::string bending_session_file() {
-  const fs::path path = fs::temp_directory_path() / "bathbench_test_session_arch.json";
+  const fs::path path = fs::temp_directory_path() /
+                        ("bathbench_test_session_arch_" + std::to_string(::getpid()) + ".json");
   std::ofstream(path) << R"({"format": "bathbench.session/1", "name": "arch_short", "subject": "s1",
       "body": "procedural", "seed": 4, "fps": 30.0, "start_hold_s": 0.1,
       "segments": [{"posture": "arch", "amplitude_deg": 20.0, "duration_s": 0.4}]})";
@@ -249,7 +250,8 @@ std::string bending_session_file() {
 
 TEST(SessionProtocol, ThePathCheckFlagsTheFramesWhereTheBackBendsAwayFromThePath) {
   const json r = run_busy_on(*make_synthetic_sequence(bending_session_file()),
-                             session_suite(R"({"clocks": ["ideal"]})", R"(["icp"])", "[]"), 0.0);
+                             session_suite(R"({"clocks": ["ideal"]})", R"(["icp"])", "[]"), 0.0,
+                             false, {{"dynamic.path_check", "true"}});
   ASSERT_TRUE(r.is_array());
   const json& s = r[0];
   expect_consistent(s);

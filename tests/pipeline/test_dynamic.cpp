@@ -200,7 +200,9 @@ TEST(DynamicPath, APathLeftOffTheObservedBackIsFlaggedButStillMoves) {
   backend.script = {ok_result(Eigen::Isometry3d::Identity()),
                     ok_result(Eigen::Isometry3d::Identity()),
                     ok_result(Eigen::Isometry3d::Identity())};
-  DynamicPath dyn(backend, DynamicPathSettings{}, path_on_plane(), plane_back(0.9));
+  DynamicPathSettings settings;
+  settings.path_check = true;  // off by default
+  DynamicPath dyn(backend, settings, path_on_plane(), plane_back(0.9));
   const FrameUpdate still = dyn.update(plane_back(0.9));
   EXPECT_TRUE(still.moved && still.path_checked);
   EXPECT_FALSE(still.path_flagged);
