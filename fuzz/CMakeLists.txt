@@ -19,6 +19,11 @@ endif()
 bathbench_fuzzer(fuzz_suite
   SOURCES ${PROJECT_SOURCE_DIR}/bench/harness/suite.cpp
           ${PROJECT_SOURCE_DIR}/algorithms/pipeline/pipeline_settings.cpp
+          # the path pattern's and region's names (path.pattern, path.region)
+          ${PROJECT_SOURCE_DIR}/algorithms/pipeline/bathing_path.cpp
+          ${PROJECT_SOURCE_DIR}/algorithms/pipeline/polynomial_fit.cpp
+          ${PROJECT_SOURCE_DIR}/algorithms/pipeline/point_grid.cpp
+          ${PROJECT_SOURCE_DIR}/algorithms/pipeline/regions.cpp
           ${PROJECT_SOURCE_DIR}/algorithms/registration/settings.cpp
           # is_baseline() for the suite's "baselines"; the baseline backend's base (Eigen only)
           ${PROJECT_SOURCE_DIR}/bench/harness/baselines.cpp
